@@ -1,0 +1,115 @@
+include(doctest)  # doctest_discover_tests(); on CMAKE_MODULE_PATH via doctest's config (or fetched tree)
+
+# ---- unit tests: every tests/test_*.cpp (+ the doctest main) in one executable.
+# New test files are picked up on the next build (CONFIGURE_DEPENDS re-globs).
+file(GLOB _dq_test_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+list(REMOVE_ITEM _dq_test_srcs "${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp")
+list(SORT _dq_test_srcs)
+
+# Data files (expected values) live in tests/reference/; tests get the absolute
+# path as the string literal DUALQUAT_REFERENCE_DIR (no trailing slash).
+set(_dq_test_defs "DUALQUAT_REFERENCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/reference\"")
+
+function(_dq_add_test_executable name)
+  add_executable(${name} test_main.cpp ${ARGN})
+  # GLM is a test dependency: dualquat::glm always (= dualquat::dualquat + glm::glm).
+  target_link_libraries(${name} PRIVATE
+    dualquat::dualquat dualquat::glm doctest::doctest dualquat::warnings)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")  # "support/..."
+  target_compile_definitions(${name} PRIVATE ${_dq_test_defs})
+endfunction()
+
+# Violated preconditions throw std::logic_error here (so tests can CHECK_THROWS them).
+_dq_add_test_executable(dualquat_tests ${_dq_test_srcs})
+target_compile_definitions(dualquat_tests PRIVATE DUALQUAT_ASSERT_THROWS)
+# One CTest test per doctest TEST_CASE, discovered after each build.
+doctest_discover_tests(dualquat_tests PROPERTIES LABELS unit)
+
+# ---- the same library with DUALQUAT_DISABLE_ASSERTS: tests/policy_*.cpp, if any.
+file(GLOB _dq_policy_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/policy_*.cpp")
+if(_dq_policy_srcs)
+  list(SORT _dq_policy_srcs)
+  _dq_add_test_executable(dualquat_tests_noassert ${_dq_policy_srcs})
+  target_compile_definitions(dualquat_tests_noassert PRIVATE DUALQUAT_DISABLE_ASSERTS)
+  # Prefixed so its TEST_CASE names can't clash with dualquat_tests'.
+  doctest_discover_tests(dualquat_tests_noassert TEST_PREFIX "noassert." PROPERTIES LABELS unit)
+endif()
+
+# ---- header self-containment: each header under include/ must compile on its own.
+# Built as part of `all`, so a non-self-contained header breaks the build (not a test).
+# GLM adapter headers (glm.hpp, anything with "glm" in its path) get dualquat::glm,
+# all others only dualquat::dualquat (core headers must not need GLM).
+file(GLOB_RECURSE _dq_headers CONFIGURE_DEPENDS
+     RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/*.hpp")
+list(SORT _dq_headers)
+set(_dq_hdr_core_srcs)
+set(_dq_hdr_glm_srcs)
+foreach(_h IN LISTS _dq_headers)
+  string(MAKE_C_IDENTIFIER "${_h}" _id)
+  set(_src "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
+  set(_content "#include <${_h}>\n")
+  set(_old "")
+  if(EXISTS "${_src}")
+    file(READ "${_src}" _old)
+  endif()
+  if(NOT _old STREQUAL _content)  # rewrite only on change (file(CONFIGURE) needs 3.18)
+    file(WRITE "${_src}" "${_content}")
+  endif()
+  if(_h MATCHES "glm")
+    list(APPEND _dq_hdr_glm_srcs "${_src}")
+  else()
+    list(APPEND _dq_hdr_core_srcs "${_src}")
+  endif()
+endforeach()
+if(_dq_hdr_core_srcs)
+  add_library(dualquat_header_check OBJECT ${_dq_hdr_core_srcs})
+  target_link_libraries(dualquat_header_check PRIVATE dualquat::dualquat dualquat::warnings)
+endif()
+if(_dq_hdr_glm_srcs)
+  add_library(dualquat_header_check_glm OBJECT ${_dq_hdr_glm_srcs})
+  target_link_libraries(dualquat_header_check_glm PRIVATE dualquat::glm dualquat::warnings)
+endif()
+
+# ---- packaging tests: install into a scratch prefix, then build and run a consumer
+# (tests/package) with find_package(); and the same consumer with add_subdirectory().
+set(_dq_consumer_opts "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+if(DUALQUAT_INSTALL)
+  set(_pkg_prefix "${CMAKE_CURRENT_BINARY_DIR}/package-prefix")
+  add_test(NAME package.install  # not `cmake --install` (3.15+): works with any CMake
+    COMMAND "${CMAKE_COMMAND}" "-DCMAKE_INSTALL_PREFIX=${_pkg_prefix}" "-DCMAKE_INSTALL_CONFIG_NAME=$<CONFIG>"
+            -P "${PROJECT_BINARY_DIR}/cmake_install.cmake")
+  set_tests_properties(package.install PROPERTIES FIXTURES_SETUP dq_installed LABELS package)
+
+  # find_package(dualquat 0.1 CONFIG REQUIRED), core target only
+  add_test(NAME package.find_package
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test
+            "${CMAKE_CURRENT_SOURCE_DIR}/package" "${CMAKE_CURRENT_BINARY_DIR}/package-find"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${_pkg_prefix}" ${_dq_consumer_opts}
+            --test-command consumer)
+  # find_package(dualquat 0.1 CONFIG REQUIRED COMPONENTS glm) -> dualquat::glm
+  add_test(NAME package.find_package_glm
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test
+            "${CMAKE_CURRENT_SOURCE_DIR}/package" "${CMAKE_CURRENT_BINARY_DIR}/package-find-glm"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${_pkg_prefix}" -DDUALQUAT_PACKAGE_TEST_GLM=ON
+                            ${_dq_consumer_opts}
+            --test-command consumer)
+  # plain find_package(dualquat) must work without GLM (and then define no dualquat::glm)
+  add_test(NAME package.find_package_no_glm
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test
+            "${CMAKE_CURRENT_SOURCE_DIR}/package" "${CMAKE_CURRENT_BINARY_DIR}/package-find-no-glm"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${_pkg_prefix}" -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON
+                            -DDUALQUAT_PACKAGE_EXPECT_NO_GLM=ON ${_dq_consumer_opts}
+            --test-command consumer)
+  set_tests_properties(package.find_package package.find_package_glm package.find_package_no_glm
+    PROPERTIES FIXTURES_REQUIRED dq_installed LABELS package)
+endif()
+add_test(NAME package.add_subdirectory
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test
+          "${CMAKE_CURRENT_SOURCE_DIR}/package" "${CMAKE_CURRENT_BINARY_DIR}/package-subdir"
+          --build-generator "${CMAKE_GENERATOR}"
+          --build-options "-DDUALQUAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_dq_consumer_opts}
+          --test-command consumer)
+set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)

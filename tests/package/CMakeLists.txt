@@ -1,0 +1,36 @@
+# Consumer project used by the package.* tests: checks that an installed dualquat
+# works through find_package, and that a source tree works through add_subdirectory.
+cmake_minimum_required(VERSION 3.14...3.25)
+project(dualquat_package_test LANGUAGES CXX)
+
+set(DUALQUAT_SOURCE_DIR "" CACHE PATH "if set: add_subdirectory() this tree instead of find_package()")
+option(DUALQUAT_PACKAGE_TEST_GLM "also require the glm component and link dualquat::glm" OFF)
+option(DUALQUAT_PACKAGE_EXPECT_NO_GLM "fail if dualquat::glm exists (run with GLM disabled)" OFF)
+
+if(DUALQUAT_SOURCE_DIR)
+  add_subdirectory("${DUALQUAT_SOURCE_DIR}" dualquat)
+  if(TARGET dualquat_tests OR TARGET dualquat_bench OR TARGET dualquat_warnings)
+    message(FATAL_ERROR "dualquat dev targets must not be built as a subproject")
+  endif()
+elseif(DUALQUAT_PACKAGE_TEST_GLM)
+  find_package(dualquat 0.1 CONFIG REQUIRED COMPONENTS glm)
+else()
+  find_package(dualquat 0.1 CONFIG REQUIRED)
+endif()
+
+if(NOT TARGET dualquat::dualquat)
+  message(FATAL_ERROR "no target dualquat::dualquat")
+endif()
+if(DUALQUAT_PACKAGE_EXPECT_NO_GLM AND TARGET dualquat::glm)
+  message(FATAL_ERROR "dualquat::glm defined although GLM was disabled")
+endif()
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE dualquat::dualquat)
+if(DUALQUAT_PACKAGE_TEST_GLM)
+  if(NOT TARGET dualquat::glm)
+    message(FATAL_ERROR "find_package(dualquat COMPONENTS glm) did not define dualquat::glm")
+  endif()
+  target_link_libraries(consumer PRIVATE dualquat::glm)
+  target_compile_definitions(consumer PRIVATE DUALQUAT_PACKAGE_TEST_GLM)
+endif()

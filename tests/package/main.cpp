@@ -1,0 +1,25 @@
+// Consumer of an installed / add_subdirectory'd dualquat (see CMakeLists.txt here).
+// Returns 0 iff transforming p by the pure translation (1,2,3) gives p + (1,2,3).
+#include <cmath>
+#include <dualquat/dualquat.hpp>
+
+#ifdef DUALQUAT_PACKAGE_TEST_GLM
+#include <glm/vec3.hpp>  // reachable through dualquat::glm
+#endif
+
+namespace {
+bool near(double a, double b) { return std::abs(a - b) <= 1e-12; }
+}  // namespace
+
+int main() {
+    const auto dq = dualquat::from_rotation_translation(dualquat::Quaternion<double>{1, 0, 0, 0},
+                                                        dualquat::Vector3<double>{1, 2, 3});
+    const dualquat::Vector3<double> p{0.5, -4.0, 2.0};
+    const dualquat::Vector3<double> q = dualquat::transform_point(dq, p);
+    bool ok = near(q.x, p.x + 1.0) && near(q.y, p.y + 2.0) && near(q.z, p.z + 3.0);
+#ifdef DUALQUAT_PACKAGE_TEST_GLM
+    const glm::dvec3 g{q.x, q.y, q.z};
+    ok = ok && near(g.z, p.z + 3.0);
+#endif
+    return ok ? 0 : 1;
+}
