@@ -1,0 +1,85 @@
+#ifndef DUALQUAT_CONFIG_HPP
+#define DUALQUAT_CONFIG_HPP
+
+/// @file
+/// @brief Precondition checks, tolerances and the small type utilities every header shares.
+
+#include <cstdio>
+#include <cstdlib>
+#include <type_traits>
+
+#include <dualquat/version.hpp>
+
+/// @def DUALQUAT_ASSERT(cond, msg)
+/// @brief The one precondition check of the library.
+///
+/// Define it yourself before the first include to route violations into your engine's
+/// assertion handler. Otherwise:
+/// - `DUALQUAT_ASSERT_THROWS` defined: a violation throws `std::logic_error(msg)`;
+/// - `NDEBUG` or `DUALQUAT_DISABLE_ASSERTS` defined (and not `DUALQUAT_ENABLE_ASSERTS`):
+///   the check compiles to nothing; the condition is not evaluated;
+/// - else it prints the condition, the message and the location to stderr and aborts.
+///
+/// Every translation unit of a program must see the same definition (the functions that use
+/// it are inline).
+#ifndef DUALQUAT_ASSERT
+#if defined(DUALQUAT_ASSERT_THROWS)
+#include <stdexcept>
+#define DUALQUAT_ASSERT(cond, msg) ((cond) ? static_cast<void>(0) : throw std::logic_error(msg))
+#elif (defined(NDEBUG) || defined(DUALQUAT_DISABLE_ASSERTS)) && !defined(DUALQUAT_ENABLE_ASSERTS)
+#define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0))
+#else
+#define DUALQUAT_ASSERT(cond, msg) \
+    ((cond) ? static_cast<void>(0)  \
+            : ::dualquat::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
+#endif
+#endif
+
+namespace dualquat {
+
+namespace detail {
+
+[[noreturn]] inline void assertion_failed(const char* cond, const char* msg, const char* file,
+                                          int line) noexcept {
+    std::fprintf(stderr, "dualquat: precondition failed: %s (%s) at %s:%d\n", msg, cond, file,
+                 line);
+    std::abort();
+}
+
+/// `std::type_identity_t` (C++20): keeps a scalar parameter out of template argument
+/// deduction, so that `sclerp(a, b, 0.5)` compiles for `DualQuaternion<float>`.
+template <class T>
+struct type_identity {
+    using type = T;
+};
+template <class T>
+using type_identity_t = typename type_identity<T>::type;
+
+}  // namespace detail
+
+/// @brief Comparison tolerances, one place per precision.
+///
+/// These are for *decisions about input* (is this unit?), never for switching formulas: the
+/// formulas switch at the series thresholds of detail/series.hpp, chosen so that both sides agree
+/// to rounding.
+template <class T>
+struct Tolerance {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                  "dualquat is written and tested for float and double");
+
+    /// Largest unit defect (| |r|^2 - 1 | and |r.d| / max(1, |d|)) that the preconditions of
+    /// pow, log, sclerp... accept. sqrt(machine epsilon): half the digits. Data that drifted
+    /// further has to go through normalize() first; data closer is handled, and the outputs'
+    /// error grows by about the defect (first order).
+    [[nodiscard]] static constexpr T unit() noexcept {
+        if constexpr (std::is_same_v<T, float>) {
+            return T(3.5e-4);
+        } else {
+            return T(1.5e-8);
+        }
+    }
+};
+
+}  // namespace dualquat
+
+#endif  // DUALQUAT_CONFIG_HPP

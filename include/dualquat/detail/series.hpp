@@ -1,0 +1,93 @@
+#ifndef DUALQUAT_DETAIL_SERIES_HPP
+#define DUALQUAT_DETAIL_SERIES_HPP
+
+/// @file
+/// @brief The removable singularities of exp, log and pow, and the series that replace them
+/// near 0 (MATH.md §4 and §7). Internal.
+
+#include <cmath>
+#include <type_traits>
+
+namespace dualquat::detail {
+
+/// Thresholds of MATH.md §7 (all verified there against a 50-digit computation). Below them the
+/// truncated series is used; its first omitted term is at most
+///  - small(): 2e-3 x^6 relative: 2e-21 (double), 2e-12 (float), for sinc, phi/sin(phi), S;
+///  - cancelling(): 3e-3 x^8 relative for c and K (7e-17 / 3e-11); 0.02 x^6 for G, which only
+///    multiplies w_d v = O(phi^2 |t|), so its effect stays below one ulp of |t|.
+/// Above them the closed forms have no division by anything smaller than sin(threshold) and their
+/// cancellation costs at most eps/threshold^2 relative on terms that are O(threshold^2) in size.
+template <class T>
+struct SeriesThreshold {
+    static constexpr bool is_float = std::is_same_v<T, float>;
+    [[nodiscard]] static constexpr T small() noexcept { return is_float ? T(3e-2) : T(1e-3); }
+    [[nodiscard]] static constexpr T cancelling() noexcept { return is_float ? T(0.1) : T(0.02); }
+};
+
+/// sin(x)/x.
+template <class T>
+[[nodiscard]] T sinc(T x) noexcept {
+    if (std::fabs(x) < SeriesThreshold<T>::small()) {
+        const T x2 = x * x;
+        return T(1) - x2 / T(6) + x2 * x2 / T(120);
+    }
+    return std::sin(x) / x;
+}
+
+/// (cos x - sinc x) / x^2, the dual-part factor of exp (MATH.md 4.4).
+template <class T>
+[[nodiscard]] T exp_dual_factor(T x, T sinc_x) noexcept {
+    if (std::fabs(x) < SeriesThreshold<T>::cancelling()) {
+        const T x2 = x * x;
+        return T(-1) / T(3) + x2 * (T(1) / T(30) + x2 * (T(-1) / T(840) + x2 / T(45360)));
+    }
+    return (std::cos(x) - sinc_x) / (x * x);
+}
+
+/// Scalars of the power of a unit X with w >= 0 (MATH.md 4.2): with phi = atan2(s, w),
+///   X^tau = (c, S v) + eps (tau S w_d, S v_d - g v),
+///   c = cos(tau phi), S = sin(tau phi) / s, g = G w_d, G = (tau c s - sin(tau phi) w) / s^3.
+template <class T>
+struct PowerScalars {
+    T c, S, g;
+};
+
+/// @param s |v| of X, @param w its scalar part (>= 0), @param wd the scalar of its dual part.
+/// `WithDual = false` skips g (the quaternion slerp needs only c and S).
+template <bool WithDual, class T>
+[[nodiscard]] PowerScalars<T> power_scalars(T s, T w, T wd, T tau) noexcept {
+    const T phi = std::atan2(s, w);
+    const T tphi = tau * phi;
+    const T c = std::cos(tphi);
+    const T sn = std::sin(tphi);
+    // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
+    const T x = std::fmax(T(1), std::fabs(tau)) * phi;
+    const T p2 = phi * phi;
+    const T t2 = tau * tau;
+    const bool small = x < SeriesThreshold<T>::small();
+    // Above `small`, phi > 0 and hence s > 0: the division is safe.
+    const T inv_s = small ? T(0) : T(1) / s;
+    const T S = small ? tau * (T(1) - (t2 - T(1)) * p2 / T(6) +
+                               (t2 - T(1)) * (T(3) * t2 - T(7)) * p2 * p2 / T(360))
+                      : sn * inv_s;
+    T g = T(0);
+    if constexpr (WithDual) {
+        if (x < SeriesThreshold<T>::cancelling()) {
+            const T G = tau * (t2 - T(1)) *
+                        (T(-1) / T(3) + (t2 - T(4)) * p2 / T(30) -
+                         (t2 - T(4)) * (T(3) * t2 - T(20)) * p2 * p2 / T(2520));
+            g = G * wd;
+        } else {
+            // G w_d = ((tau c s - sn w) / s) (w_d / s) / s: never forms s^3, which would
+            // underflow for tiny s (large |tau|) while the product is representable.
+            g = (tau * c * s - sn * w) * inv_s * (wd * inv_s) * inv_s;
+        }
+    } else {
+        static_cast<void>(wd);
+    }
+    return {c, S, g};
+}
+
+}  // namespace dualquat::detail
+
+#endif  // DUALQUAT_DETAIL_SERIES_HPP

@@ -1,0 +1,98 @@
+#ifndef DUALQUAT_VECTOR3_HPP
+#define DUALQUAT_VECTOR3_HPP
+
+/// @file
+/// @brief `Vector3<T>`: a point, a direction or a translation, with the few operations the
+/// library needs. Not a linear-algebra package: convert to yours at the boundary.
+
+#include <cmath>
+
+#include <dualquat/config.hpp>
+
+namespace dualquat {
+
+/// @brief Three components, public, in this order. A plain aggregate: `Vector3<double>{1, 2, 3}`.
+template <class T>
+struct Vector3 {
+    T x, y, z;
+};
+
+using Vector3f = Vector3<float>;
+using Vector3d = Vector3<double>;
+
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator+(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator-(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator-(const Vector3<T>& a) noexcept {
+    return {-a.x, -a.y, -a.z};
+}
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator*(detail::type_identity_t<T> s,
+                                             const Vector3<T>& a) noexcept {
+    return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator*(const Vector3<T>& a,
+                                             detail::type_identity_t<T> s) noexcept {
+    return s * a;
+}
+/// Division by a scalar: IEEE semantics (s = 0 gives infinities or NaN, never a trap).
+template <class T>
+[[nodiscard]] constexpr Vector3<T> operator/(const Vector3<T>& a,
+                                             detail::type_identity_t<T> s) noexcept {
+    return {a.x / s, a.y / s, a.z / s};
+}
+
+/// Exact comparison. For a tolerance, compare `norm(a - b)` yourself.
+template <class T>
+[[nodiscard]] constexpr bool operator==(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+template <class T>
+[[nodiscard]] constexpr bool operator!=(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return !(a == b);
+}
+
+template <class T>
+[[nodiscard]] constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+[[nodiscard]] constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// Euclidean length. Squares may underflow below ~1e-154 (double) / 1e-19 (float); the
+/// functions that divide by a length use detail::unit_direction instead.
+template <class T>
+[[nodiscard]] T norm(const Vector3<T>& a) noexcept {
+    return std::sqrt(dot(a, a));
+}
+
+namespace detail {
+
+/// a / |a| and |a| without underflow or overflow of the squares: scaled by the largest
+/// component first. @pre a != 0 (checked by the callers, which have a convention for 0).
+template <class T>
+struct Direction {
+    Vector3<T> unit;
+    T length;
+};
+template <class T>
+[[nodiscard]] Direction<T> unit_direction(const Vector3<T>& a) noexcept {
+    const T m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+    const Vector3<T> s = a / m;  // largest component is +-1: no under/overflow below
+    const T n = norm(s);
+    return {s / n, m * n};
+}
+
+}  // namespace detail
+
+}  // namespace dualquat
+
+#endif  // DUALQUAT_VECTOR3_HPP
