@@ -147,11 +147,16 @@ template <class T>
     const T n2 = dot(a.real, a.real);
     const T d2 = dot(a.dual, a.dual);
     const T scale = d2 > T(1) ? std::sqrt(d2) : T(1);
-    return std::fabs(n2 - T(1)) <= tolerance &&
+    return std::fabs(n2 - T(1)) <= tolerance && std::isfinite(d2) &&
            std::fabs(dot(a.real, a.dual)) <= tolerance * scale;
 }
 
 namespace detail {
+
+template <class T>
+[[nodiscard]] bool is_finite(const Quaternion<T>& q) noexcept {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> nan_dual_quaternion() noexcept {
@@ -193,16 +198,18 @@ template <class T>
 /// Afterwards |r| = 1 and r.d = 0, and the transform is the one that dividing by |r| alone would
 /// give (the part of d along r carries no transform). Unlike GLM's normalize, the result is
 /// fit for pow, log and sclerp.
-/// @pre r != 0 and all components finite. With checks off: r = 0 gives all-NaN; NaN or infinite
-/// input gives NaN.
+/// @pre r != 0 and finite. With checks off: r = 0 or a non-finite r gives all-NaN; a
+/// non-finite dual part gives a non-finite result.
 /// @note Renormalize after long chains of products: each product adds about one ulp of defect.
 template <class T>
 [[nodiscard]] DualQuaternion<T> normalize(const DualQuaternion<T>& a) {
-    const T n2 = dot(a.real, a.real);
-    DUALQUAT_ASSERT(n2 > T(0) && std::isfinite(n2),
+    const Quaternion<T>& r = a.real;
+    const bool usable = detail::squared_norm_in_safe_range(dot(r, r)) ||
+                        (detail::is_finite(r) && !(r == Quaternion<T>{}));  // rare: rescaled
+    DUALQUAT_ASSERT(usable,
                     "normalize(DualQuaternion): the real part is zero or not finite; "
                     "use try_normalize() for data that may be degenerate");
-    if (!(n2 > T(0))) {
+    if (!usable) {
         return detail::nan_dual_quaternion<T>();
     }
     return detail::normalize_nonzero(a);
@@ -212,12 +219,7 @@ template <class T>
 /// component is NaN or infinite, the normalized dual quaternion otherwise.
 template <class T>
 [[nodiscard]] std::optional<DualQuaternion<T>> try_normalize(const DualQuaternion<T>& a) noexcept {
-    const Quaternion<T>& r = a.real;
-    const Quaternion<T>& d = a.dual;
-    const bool finite = std::isfinite(r.w) && std::isfinite(r.x) && std::isfinite(r.y) &&
-                        std::isfinite(r.z) && std::isfinite(d.w) && std::isfinite(d.x) &&
-                        std::isfinite(d.y) && std::isfinite(d.z);
-    if (!finite || (r.w == T(0) && r.x == T(0) && r.y == T(0) && r.z == T(0))) {
+    if (!detail::is_finite(a.real) || !detail::is_finite(a.dual) || a.real == Quaternion<T>{}) {
         return std::nullopt;
     }
     return detail::normalize_nonzero(a);
