@@ -1,6 +1,12 @@
 # Every examples/<name>.cpp becomes executable example_<name> and CTest test
 # example.<name> (examples double as smoke tests). Names starting with "glm"
 # use the GLM adapter and link dualquat::glm. No examples yet is fine.
+# An example that writes files gets its output path from _dq_example_args_<name>
+# (into this build directory, never into the source tree).
+set(_dq_example_args_trajectories_svg "${CMAKE_CURRENT_BINARY_DIR}/trajectories.svg")
+set(_dq_example_args_interactive "${CMAKE_CURRENT_BINARY_DIR}/interactive.html")
+set(_dq_example_args_skinning "${CMAKE_CURRENT_BINARY_DIR}")
+
 file(GLOB _dq_example_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(SORT _dq_example_srcs)
 foreach(_src IN LISTS _dq_example_srcs)
@@ -11,6 +17,45 @@ foreach(_src IN LISTS _dq_example_srcs)
   else()
     target_link_libraries(example_${_name} PRIVATE dualquat::dualquat dualquat::warnings)
   endif()
-  add_test(NAME example.${_name} COMMAND example_${_name})
+  add_test(NAME example.${_name} COMMAND example_${_name} ${_dq_example_args_${_name}})
   set_tests_properties(example.${_name} PROPERTIES LABELS example)
 endforeach()
+
+# ---- checks of the files the examples write (python3 stdlib only), run after them (fixtures)
+find_package(Python3 COMPONENTS Interpreter)
+set(_dq_checks "${CMAKE_CURRENT_SOURCE_DIR}/checks")
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "dualquat: python3 not found: the SVG and HTML checks of the examples are not added")
+else()
+  if(TARGET example_trajectories_svg)
+    # Well-formed SVG with an origin path per method (the ids of examples/trajectories_svg.cpp).
+    set_tests_properties(example.trajectories_svg PROPERTIES FIXTURES_SETUP dq_trajectories_svg)
+    add_test(NAME example.trajectories_svg.check
+             COMMAND Python3::Interpreter "${_dq_checks}/check_svg.py" "${_dq_example_args_trajectories_svg}"
+                     sep dlb sclerp kenlerp-0 kenlerp-0.5 kenlerp-1 kenlerp-2)
+    set_tests_properties(example.trajectories_svg.check PROPERTIES
+      LABELS example FIXTURES_REQUIRED dq_trajectories_svg)
+  endif()
+  if(TARGET example_interactive)
+    # Headless Chromium: no script errors, the DOM marker set after drawing, a non-blank
+    # screenshot (interactive.png here). Skipped (exit 77) when Chromium is not installed.
+    set_tests_properties(example.interactive PROPERTIES FIXTURES_SETUP dq_interactive_html)
+    add_test(NAME example.interactive.chromium
+             COMMAND Python3::Interpreter "${_dq_checks}/check_html.py" "${_dq_example_args_interactive}"
+                     "${CMAKE_CURRENT_BINARY_DIR}/interactive.png")
+    set_tests_properties(example.interactive.chromium PROPERTIES
+      LABELS example FIXTURES_REQUIRED dq_interactive_html SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+
+  # Regenerates the images the README shows (committed under docs/); the screenshot needs
+  # Chromium: cmake --build <build dir> --target update_docs
+  if(TARGET example_trajectories_svg AND TARGET example_interactive)
+    add_custom_target(update_docs
+      COMMAND example_trajectories_svg "${PROJECT_SOURCE_DIR}/docs/trajectories.svg"
+      COMMAND example_interactive "${_dq_example_args_interactive}"
+      COMMAND Python3::Interpreter "${_dq_checks}/check_html.py" "${_dq_example_args_interactive}"
+              "${PROJECT_SOURCE_DIR}/docs/interactive.png"
+      COMMENT "Writing docs/trajectories.svg and docs/interactive.png"
+      VERBATIM)
+  endif()
+endif()
