@@ -61,6 +61,23 @@ foreach(_h IN LISTS _dq_headers)
     list(APPEND _dq_hdr_core_srcs "${_src}")
   endif()
 endforeach()
+# ...and as CTest tests, one per header: the compiler alone on the one-line file, with the
+# warnings of our targets (GCC/Clang flags).
+if(NOT MSVC)
+  foreach(_src IN LISTS _dq_hdr_core_srcs _dq_hdr_glm_srcs)
+    get_filename_component(_id "${_src}" NAME_WE)
+    set(_glm_inc "")
+    if(_src IN_LIST _dq_hdr_glm_srcs)
+      set(_glm_inc "-I$<JOIN:$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+    endif()
+    add_test(NAME header.${_id}
+      COMMAND "${CMAKE_CXX_COMPILER}" -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wshadow
+              -Wconversion -Wsign-conversion -Wold-style-cast -Wdouble-promotion -Werror
+              "-I${PROJECT_SOURCE_DIR}/include" ${_glm_inc} "${_src}"
+      COMMAND_EXPAND_LISTS)
+    set_tests_properties(header.${_id} PROPERTIES LABELS header)
+  endforeach()
+endif()
 if(_dq_hdr_core_srcs)
   add_library(dualquat_header_check OBJECT ${_dq_hdr_core_srcs})
   target_link_libraries(dualquat_header_check PRIVATE dualquat::dualquat dualquat::warnings)
