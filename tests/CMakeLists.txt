@@ -1,4 +1,5 @@
 include(doctest)  # doctest_discover_tests(); on CMAKE_MODULE_PATH via doctest's config (or fetched tree)
+add_subdirectory(glm)  # the GLM adapter tests in other GLM configurations, one executable each (ODR)
 
 # ---- unit tests: every tests/test_*.cpp (+ the doctest main) in one executable.
 # New test files are picked up on the next build (CONFIGURE_DEPENDS re-globs).

@@ -220,7 +220,8 @@ TEST_CASE_TEMPLATE("powers of elements past a half turn follow the group law", T
         const T a = rng.uniform(T(-1), T(2)), b = rng.uniform(T(-1), T(2));
         const auto lhs = dq::pow(z, a) * dq::pow(z, b);
         // The result's dual part grows like 1/sin(theta/2): scale the bar by it.
-        const real scale = 10 / std::sqrt(1 - static_cast<real>(z.real.w) * z.real.w);
+        const real w = static_cast<real>(z.real.w);
+        const real scale = 10 / std::sqrt(1 - w * w);
         CHECK(lhs == approx_dq(dq::pow(z, a + b), chained_tol<T>(), scale));
         const auto half = dq::pow(z, T(0.5));
         CHECK(half * half == approx_dq(z, chained_tol<T>(), scale));

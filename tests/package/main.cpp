@@ -4,7 +4,7 @@
 #include <dualquat/dualquat.hpp>
 
 #ifdef DUALQUAT_PACKAGE_TEST_GLM
-#include <glm/vec3.hpp>  // reachable through dualquat::glm
+#include <dualquat/glm.hpp>  // the installed adapter, GLM reachable through dualquat::glm
 #endif
 
 namespace {
@@ -18,8 +18,8 @@ int main() {
     const dualquat::Vector3<double> q = dualquat::transform_point(dq, p);
     bool ok = near(q.x, p.x + 1.0) && near(q.y, p.y + 2.0) && near(q.z, p.z + 3.0);
 #ifdef DUALQUAT_PACKAGE_TEST_GLM
-    const glm::dvec3 g{q.x, q.y, q.z};
-    ok = ok && near(g.z, p.z + 3.0);
+    const glm::dvec3 g = dualquat::transform_point(dualquat::to_glm(dq), glm::dvec3{p.x, p.y, p.z});
+    ok = ok && near(g.x, q.x) && near(g.y, q.y) && near(g.z, q.z);
 #endif
     return ok ? 0 : 1;
 }
