@@ -1,0 +1,35 @@
+// pow of the canonical relative motion a* (+-b) (w >= 0) to the power t: dualquat::pow against
+// the textbook screw power (the article's Eq. 11 + 13).
+
+#include "bench_baselines.hpp"
+#include "bench_common.hpp"
+
+namespace {
+
+namespace dq = dualquat;
+namespace textbook = dqbench::textbook;
+using dqbench::for_each_pair;
+using dqbench::inputs;
+using dqbench::Row;
+
+template <class T>
+void BM_pow(benchmark::State& state) {
+    const auto& in = inputs<T>();
+    for_each_pair(state, [&](std::size_t i) { return dq::pow(in.rel[i], in.t[i]); });
+}
+
+template <class T>
+void BM_baseline_textbook_pow(benchmark::State& state) {
+    const auto& in = inputs<T>();
+    for_each_pair(state, [&](std::size_t i) { return textbook::pow(in.rel[i], in.t[i]); });
+}
+
+const dqbench::Registrar rows{[] {
+    const int s = dqbench::section::pow;
+    dqbench::add(Row{"pow", "dualquat"}.versus("pow/textbook").in_section(s), BM_pow<float>,
+                 BM_pow<double>);
+    dqbench::add(Row{"pow", "textbook"}.as_baseline("textbook power: Eq. 11 + 13").in_section(s),
+                 BM_baseline_textbook_pow<float>, BM_baseline_textbook_pow<double>);
+}};
+
+}  // namespace

@@ -1,0 +1,45 @@
+// Screw parameters: dualquat::to_screw (atan2, no division by sin(theta/2)) against the
+// article's Eq. 11 (acos), and dualquat::from_screw (Eq. 10).
+
+#include "bench_baselines.hpp"
+#include "bench_common.hpp"
+
+namespace {
+
+namespace dq = dualquat;
+namespace textbook = dqbench::textbook;
+using dqbench::for_each_pair;
+using dqbench::inputs;
+using dqbench::Row;
+
+template <class T>
+void BM_to_screw(benchmark::State& state) {
+    const auto& in = inputs<T>();
+    for_each_pair(state, [&](std::size_t i) { return dq::to_screw(in.a[i]); });
+}
+
+template <class T>
+void BM_baseline_textbook_to_screw(benchmark::State& state) {
+    const auto& in = inputs<T>();
+    for_each_pair(state, [&](std::size_t i) { return textbook::to_screw(in.a[i]); });
+}
+
+template <class T>
+void BM_from_screw(benchmark::State& state) {
+    const auto& in = inputs<T>();
+    for_each_pair(state, [&](std::size_t i) { return dq::from_screw(in.screws[i]); });
+}
+
+const dqbench::Registrar rows{[] {
+    const int s = dqbench::section::screw;
+    dqbench::add(Row{"to_screw", "dualquat"}.versus("to_screw/textbook").in_section(s),
+                 BM_to_screw<float>, BM_to_screw<double>);
+    dqbench::add(Row{"to_screw", "textbook"}
+                     .as_baseline("textbook Eq. 11: acos, / sin(theta/2)")
+                     .in_section(s),
+                 BM_baseline_textbook_to_screw<float>, BM_baseline_textbook_to_screw<double>);
+    dqbench::add(Row{"from_screw", "dualquat"}.describe("Eq. 10").in_section(s),
+                 BM_from_screw<float>, BM_from_screw<double>);
+}};
+
+}  // namespace
