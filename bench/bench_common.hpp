@@ -6,16 +6,16 @@
 // summary printed at the end (bench_main.cpp) can put each kernel next to what it is compared
 // with. See "Adding rows" below.
 
-#include <dualquat/dualquat.hpp>
-
-#include <benchmark/benchmark.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include <dualquat/dualquat.hpp>
 
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/dual_quaternion.hpp>

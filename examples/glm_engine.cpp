@@ -2,15 +2,15 @@
 // (glm::quat + glm::vec3, or a rigid glm::mat4) are blended once per frame with each
 // interpolator, and the result is uploaded as a glm::mat4. No conversion code of our own: the
 // adapter <dualquat/glm.hpp> does it, exactly, in every GLM configuration.
-#include <dualquat/glm.hpp>
-
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <dualquat/glm.hpp>
 
 namespace {
 

@@ -26,8 +26,6 @@
 #error "dualquat/glm.hpp changed whether GLM_ENABLE_EXPERIMENTAL is defined"
 #endif
 
-#include <glm/gtc/matrix_transform.hpp>  // glm::translate
-
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -39,6 +37,7 @@
 #include <utility>
 
 #include <doctest/doctest.h>
+#include <glm/gtc/matrix_transform.hpp>  // glm::translate
 
 #include "support/test_support.hpp"
 
@@ -94,11 +93,10 @@ public:
     explicit ValuePool(std::uint64_t seed) : bits_(seed) {}
     T next() {
         using L = std::numeric_limits<T>;
-        const std::array<T, 14> special = {T(0),           -T(0),          T(1),
-                                           T(-0.1),        L::denorm_min(), -L::min(),
-                                           L::max(),       L::lowest(),     L::infinity(),
-                                           -L::infinity(), L::quiet_NaN(),  L::epsilon(),
-                                           payload_nan(),  T(1e-30)};
+        const std::array<T, 14> special = {
+            T(0),           -T(0),        T(1),          T(-0.1),       L::denorm_min(),
+            -L::min(),      L::max(),     L::lowest(),   L::infinity(), -L::infinity(),
+            L::quiet_NaN(), L::epsilon(), payload_nan(), T(1e-30)};
         if (i_ < special.size()) return special[i_++];
         return from_bits<T>(static_cast<Bits<T>>(bits_()));
     }
@@ -259,8 +257,8 @@ struct GlmAgreement {
             const real scale = worst(real(1), ref::norm(ref::of(dq::from_glm(gt))));
 
             // glm::mat4_cast: the rotation matrix of q.
-            const real d_rot = max_diff(glm::mat4_cast(gq), dq::to_glm_mat4<T, Q>(dq::from_rotation(
-                                                                 dq::from_glm(gq))));
+            const real d_rot = max_diff(glm::mat4_cast(gq),
+                                        dq::to_glm_mat4<T, Q>(dq::from_rotation(dq::from_glm(gq))));
             e_mat4_cast = worst(e_mat4_cast, d_rot);
             CHECK(d_rot <= tol);
 
@@ -315,8 +313,8 @@ struct SameAsNative {
             // Random poses with random signs (half the pairs need the shortest-path flip, and
             // half the single poses have w < 0), every fourth pair close together.
             const DQ<T> a = random_pose<T>(rng);
-            const DQ<T> b = (i % 4 == 0) ? pose_with_relative_angle(rng, a, 1e-4, 1e-3)
-                                         : random_pose<T>(rng);
+            const DQ<T> b =
+                (i % 4 == 0) ? pose_with_relative_angle(rng, a, 1e-4, 1e-3) : random_pose<T>(rng);
             const T t = rng.uniform(T(-0.5), T(1.5));
             const T beta = rng.uniform(T(-1), T(2));
             const T e = rng.uniform(T(-2), T(2));
@@ -378,8 +376,8 @@ static_assert(same_type<decltype(dq::dlb(std::declval<glm::ddualquat>(),
 static_assert(same_type<decltype(dq::kenlerp(std::declval<glm::dualquat>(),
                                              std::declval<glm::dualquat>(), 0.5, 1)),
                         glm::dualquat>);
-static_assert(same_type<decltype(dq::pow(std::declval<glm::mediump_dualquat>(), 2)),
-                        glm::mediump_dualquat>);
+static_assert(
+    same_type<decltype(dq::pow(std::declval<glm::mediump_dualquat>(), 2)), glm::mediump_dualquat>);
 static_assert(same_type<decltype(dq::normalize(std::declval<glm::dualquat>())), glm::dualquat>);
 static_assert(same_type<decltype(dq::transform_point(std::declval<glm::dualquat>(),
                                                      std::declval<glm::vec3>())),
@@ -394,12 +392,11 @@ static_assert(same_type<decltype(dq::to_glm_mat4(std::declval<glm::lowp_dualquat
 static_assert(same_type<decltype(dq::sclerp(std::declval<dq::DualQuaternionf>(),
                                             std::declval<dq::DualQuaternionf>(), 0.5)),
                         dq::DualQuaternionf>);
-static_assert(same_type<decltype(dq::normalize(std::declval<dq::DualQuaterniond>())),
-                        dq::DualQuaterniond>);
-static_assert(same_type<decltype(dq::normalize(std::declval<dq::Quaterniond>())),
-                        dq::Quaterniond>);
-static_assert(same_type<decltype(dq::pow(std::declval<dq::DualQuaternionf>(), 2)),
-                        dq::DualQuaternionf>);
+static_assert(
+    same_type<decltype(dq::normalize(std::declval<dq::DualQuaterniond>())), dq::DualQuaterniond>);
+static_assert(same_type<decltype(dq::normalize(std::declval<dq::Quaterniond>())), dq::Quaterniond>);
+static_assert(
+    same_type<decltype(dq::pow(std::declval<dq::DualQuaternionf>(), 2)), dq::DualQuaternionf>);
 static_assert(same_type<decltype(dq::transform_point(std::declval<dq::DualQuaterniond>(),
                                                      std::declval<dq::Vector3d>())),
                         dq::Vector3d>);
@@ -413,8 +410,8 @@ static_assert(noexcept(dq::to_glm_mat4(std::declval<dq::DualQuaterniond>())));
 
 #if GLM_CONFIG_CONSTEXP == GLM_ENABLE
 constexpr dq::Quaterniond kQ{0.5, -0.5, 0.25, 0.75};
-constexpr DQ<double> kZ = dq::from_rotation_translation(dq::Quaterniond{0, 1, 0, 0},
-                                                        dq::Vector3d{1, 2, 3});
+constexpr DQ<double> kZ =
+    dq::from_rotation_translation(dq::Quaterniond{0, 1, 0, 0}, dq::Vector3d{1, 2, 3});
 static_assert(dq::to_glm(kQ).w == 0.5 && dq::to_glm(kQ).x == -0.5 && dq::to_glm(kQ).z == 0.75);
 static_assert(dq::from_glm(dq::to_glm(kQ)) == kQ);
 static_assert(dq::from_glm(dq::to_glm(dq::Vector3d{1, 2, 3})) == dq::Vector3d{1, 2, 3});
@@ -428,107 +425,110 @@ static_assert(kM[3][1] == 2 && kM[1][1] == -1);  // (GLM's non-const mat4::opera
 }  // namespace
 
 TEST_SUITE("glm") {
-
-TEST_CASE_TEMPLATE("quaternions, vectors and dual quaternions round-trip bit for bit by field name",
-                   T, float, double) {
-    for_each_qualifier<T, RoundTrips>();
-}
-
-TEST_CASE_TEMPLATE("to_glm_mat4 is to_matrix entry by entry and from_glm(mat4) is from_matrix", T,
-                   float, double) {
-    for_each_qualifier<T, MatrixChecks>();
-}
-
-TEST_CASE_TEMPLATE("the conversions agree with GLM's own functions where GLM is right", T, float,
-                   double) {
-    for_each_qualifier<T, GlmAgreement>();
-}
-
-TEST_CASE_TEMPLATE("GLM's traps: glm::normalize keeps r.d, dq * vec4 translates directions", T,
-                   float, double) {
-    using GDQ = glm::tdualquat<T, glm::defaultp>;
-    Rng rng{0x74726170u};
-    for (int i = 0; i < 50; ++i) {
-        CAPTURE(i);
-        const DQ<T> a = random_pose<T>(rng);
-        const DQ<T> b = pose_with_relative_angle(rng, a, 2.0944);  // 120 degrees apart
-        // (1 - t) A + t B is not unit, and its r.d is not 0.
-        const GDQ blend = glm::lerp(dq::to_glm(a), dq::to_glm(b), T(0.5));
-        const GDQ by_glm = glm::normalize(blend);
-        const GDQ by_us = dq::normalize(blend);
-        const real scale = worst(real(1), translation_norm(dq::from_glm(by_us)));
-        const real r_dot_d = static_cast<real>(glm::dot(by_glm.real, by_glm.dual));
-        CHECK(std::fabs(r_dot_d) / scale > real(1e-3));
-        CHECK(unit_defect(dq::from_glm(by_us)) <= static_cast<real>(unit_tol<T>()));
-        // The same transform either way (the removed part of d carries none).
-        CHECK(dq::from_glm(by_glm) == approx_pose(dq::from_glm(by_us), single_op_tol<T>()));
-
-        // Directions: GLM's dq * vec4(v, 0) is R v + t; transform_vector is R v.
-        const GDQ g = dq::to_glm(a);
-        const glm::vec<3, T, glm::defaultp> v = dq::to_glm(random_translation<T>(rng, 1));
-        const glm::vec<4, T, glm::defaultp> by_glm4 = g * glm::vec<4, T, glm::defaultp>(v, T(0));
-        const glm::vec<3, T, glm::defaultp> rotated = dq::transform_vector(g, v);
-        const glm::vec<4, T, glm::defaultp> by_matrix =
-            dq::to_glm_mat4(g) * glm::vec<4, T, glm::defaultp>(v, T(0));
-        CHECK(distance(rotated, glm::vec<3, T, glm::defaultp>(by_matrix)) <=
-              static_cast<real>(single_op_tol<T>()));
-        CHECK(distance(glm::vec<3, T, glm::defaultp>(by_glm4), dq::transform_point(g, v)) <=
-              static_cast<real>(single_op_tol<T>()) * scale);
-        CHECK(distance(glm::vec<3, T, glm::defaultp>(by_glm4), rotated) > real(1e-2));
+    TEST_CASE_TEMPLATE(
+        "quaternions, vectors and dual quaternions round-trip bit for bit by field name", T, float,
+        double) {
+        for_each_qualifier<T, RoundTrips>();
     }
-}
 
-TEST_CASE_TEMPLATE("sclerp, seplerp, dlb, kenlerp, pow, normalize and transforms on GLM types are "
-                   "the native results bit for bit",
-                   T, float, double) {
-    for_each_qualifier<T, SameAsNative>();
-}
+    TEST_CASE_TEMPLATE("to_glm_mat4 is to_matrix entry by entry and from_glm(mat4) is from_matrix",
+                       T, float, double) {
+        for_each_qualifier<T, MatrixChecks>();
+    }
 
-TEST_CASE_TEMPLATE("the operations on GLM types check the native preconditions", T, float, double) {
-    using G = glm::tdualquat<T, glm::defaultp>;
-    const G unit = dq::to_glm(dq::from_translation(dq::Vector3<T>{T(1), T(2), T(3)}));
-    const G twice = dq::to_glm(DQ<T>{{T(2), T(0), T(0), T(0)}, {T(0), T(0), T(0), T(0)}});
-    const G zero = dq::to_glm(DQ<T>{{T(0), T(0), T(0), T(0)}, {T(1), T(0), T(0), T(0)}});
-    CHECK_THROWS_AS((void)dq::sclerp(twice, unit, T(0.5)), std::logic_error);
-    CHECK_THROWS_AS((void)dq::seplerp(unit, twice, T(0.5)), std::logic_error);
-    CHECK_THROWS_AS((void)dq::dlb(twice, unit, T(0.5)), std::logic_error);
-    CHECK_THROWS_AS((void)dq::kenlerp(unit, twice, T(0.5), T(0.5)), std::logic_error);
-    CHECK_THROWS_AS((void)dq::pow(twice, T(0.5)), std::logic_error);
-    CHECK_THROWS_AS((void)dq::normalize(zero), std::logic_error);
-    // No rotation in a singular or reflecting block.
-    glm::mat<4, 4, T, glm::defaultp> flat(T(1));
-    flat[2][2] = T(0);
-    glm::mat<4, 4, T, glm::defaultp> mirror(T(1));
-    mirror[0][0] = T(-1);
-    CHECK_THROWS_AS((void)dq::from_glm(flat), std::logic_error);
-    CHECK_THROWS_AS((void)dq::from_glm(mirror), std::logic_error);
-    // glm::lerp asserts t in [0, 1]; dlb extrapolates (and saturates) without complaint.
-    CHECK(unit_defect(dq::from_glm(dq::dlb(unit, dq::to_glm(dq::from_translation(
-                                                         dq::Vector3<T>{T(-1), T(0), T(0)})),
-                                           T(3)))) <= static_cast<real>(unit_tol<T>()));
-}
+    TEST_CASE_TEMPLATE("the conversions agree with GLM's own functions where GLM is right", T,
+                       float, double) {
+        for_each_qualifier<T, GlmAgreement>();
+    }
 
-TEST_CASE("the storage order of glm::qua is the one this configuration asks for") {
-    // Not a test of the adapter but of the build: each configuration executable really has the
-    // layout it claims, so the round trips above ran against it.
-    CAPTURE(kConfig);
-    const glm::quat q = glm_quat<float, glm::defaultp>(1, 2, 3, 4);
-    float first = 0;
-    std::memcpy(&first, &q, sizeof first);
+    TEST_CASE_TEMPLATE("GLM's traps: glm::normalize keeps r.d, dq * vec4 translates directions", T,
+                       float, double) {
+        using GDQ = glm::tdualquat<T, glm::defaultp>;
+        Rng rng{0x74726170u};
+        for (int i = 0; i < 50; ++i) {
+            CAPTURE(i);
+            const DQ<T> a = random_pose<T>(rng);
+            const DQ<T> b = pose_with_relative_angle(rng, a, 2.0944);  // 120 degrees apart
+            // (1 - t) A + t B is not unit, and its r.d is not 0.
+            const GDQ blend = glm::lerp(dq::to_glm(a), dq::to_glm(b), T(0.5));
+            const GDQ by_glm = glm::normalize(blend);
+            const GDQ by_us = dq::normalize(blend);
+            const real scale = worst(real(1), translation_norm(dq::from_glm(by_us)));
+            const real r_dot_d = static_cast<real>(glm::dot(by_glm.real, by_glm.dual));
+            CHECK(std::fabs(r_dot_d) / scale > real(1e-3));
+            CHECK(unit_defect(dq::from_glm(by_us)) <= static_cast<real>(unit_tol<T>()));
+            // The same transform either way (the removed part of d carries none).
+            CHECK(dq::from_glm(by_glm) == approx_pose(dq::from_glm(by_us), single_op_tol<T>()));
+
+            // Directions: GLM's dq * vec4(v, 0) is R v + t; transform_vector is R v.
+            const GDQ g = dq::to_glm(a);
+            const glm::vec<3, T, glm::defaultp> v = dq::to_glm(random_translation<T>(rng, 1));
+            const glm::vec<4, T, glm::defaultp> by_glm4 =
+                g * glm::vec<4, T, glm::defaultp>(v, T(0));
+            const glm::vec<3, T, glm::defaultp> rotated = dq::transform_vector(g, v);
+            const glm::vec<4, T, glm::defaultp> by_matrix =
+                dq::to_glm_mat4(g) * glm::vec<4, T, glm::defaultp>(v, T(0));
+            CHECK(distance(rotated, glm::vec<3, T, glm::defaultp>(by_matrix)) <=
+                  static_cast<real>(single_op_tol<T>()));
+            CHECK(distance(glm::vec<3, T, glm::defaultp>(by_glm4), dq::transform_point(g, v)) <=
+                  static_cast<real>(single_op_tol<T>()) * scale);
+            CHECK(distance(glm::vec<3, T, glm::defaultp>(by_glm4), rotated) > real(1e-2));
+        }
+    }
+
+    TEST_CASE_TEMPLATE(
+        "sclerp, seplerp, dlb, kenlerp, pow, normalize and transforms on GLM types are "
+        "the native results bit for bit",
+        T, float, double) {
+        for_each_qualifier<T, SameAsNative>();
+    }
+
+    TEST_CASE_TEMPLATE("the operations on GLM types check the native preconditions", T, float,
+                       double) {
+        using G = glm::tdualquat<T, glm::defaultp>;
+        const G unit = dq::to_glm(dq::from_translation(dq::Vector3<T>{T(1), T(2), T(3)}));
+        const G twice = dq::to_glm(DQ<T>{{T(2), T(0), T(0), T(0)}, {T(0), T(0), T(0), T(0)}});
+        const G zero = dq::to_glm(DQ<T>{{T(0), T(0), T(0), T(0)}, {T(1), T(0), T(0), T(0)}});
+        CHECK_THROWS_AS((void)dq::sclerp(twice, unit, T(0.5)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::seplerp(unit, twice, T(0.5)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::dlb(twice, unit, T(0.5)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::kenlerp(unit, twice, T(0.5), T(0.5)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::pow(twice, T(0.5)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::normalize(zero), std::logic_error);
+        // No rotation in a singular or reflecting block.
+        glm::mat<4, 4, T, glm::defaultp> flat(T(1));
+        flat[2][2] = T(0);
+        glm::mat<4, 4, T, glm::defaultp> mirror(T(1));
+        mirror[0][0] = T(-1);
+        CHECK_THROWS_AS((void)dq::from_glm(flat), std::logic_error);
+        CHECK_THROWS_AS((void)dq::from_glm(mirror), std::logic_error);
+        // glm::lerp asserts t in [0, 1]; dlb extrapolates (and saturates) without complaint.
+        CHECK(unit_defect(dq::from_glm(
+                  dq::dlb(unit, dq::to_glm(dq::from_translation(dq::Vector3<T>{T(-1), T(0), T(0)})),
+                          T(3)))) <= static_cast<real>(unit_tol<T>()));
+    }
+
+    TEST_CASE("the storage order of glm::qua is the one this configuration asks for") {
+        // Not a test of the adapter but of the build: each configuration executable really has the
+        // layout it claims, so the round trips above ran against it.
+        CAPTURE(kConfig);
+        const glm::quat q = glm_quat<float, glm::defaultp>(1, 2, 3, 4);
+        float first = 0;
+        std::memcpy(&first, &q, sizeof first);
 #if GLM_VERSION_MAJOR == 0 && GLM_VERSION_MINOR == 9 && GLM_VERSION_PATCH == 9 && \
     GLM_VERSION_REVISION <= 8
 #ifdef GLM_FORCE_QUAT_DATA_WXYZ
-    CHECK(first == 1.0f);  // w first
+        CHECK(first == 1.0f);  // w first
 #else
-    CHECK(first == 2.0f);  // x first (0.9.9's default)
+        CHECK(first == 2.0f);  // x first (0.9.9's default)
 #endif
 #else
-    // GLM 1.x stores w first unless GLM_FORCE_QUAT_DATA_XYZW; not asserted for versions that
-    // were not tested here.
-    MESSAGE("GLM " << GLM_VERSION << " stores " << (first == 1.0f ? "w" : "x") << " first");
+        // GLM 1.x stores w first unless GLM_FORCE_QUAT_DATA_XYZW; not asserted for versions that
+        // were not tested here.
+        MESSAGE("GLM " << GLM_VERSION << " stores " << (first == 1.0f ? "w" : "x") << " first");
 #endif
-    // Whatever the layout, the names are what counts.
-    CHECK(dq::from_glm(q) == dq::Quaternionf{1, 2, 3, 4});
-}
+        // Whatever the layout, the names are what counts.
+        CHECK(dq::from_glm(q) == dq::Quaternionf{1, 2, 3, 4});
+    }
 
 }  // TEST_SUITE

@@ -17,10 +17,6 @@
 /// Set the environment variable DUALQUAT_REPORT to print, per operation, a table of the worst
 /// error per (precision, category) to stdout.
 
-#include <doctest/doctest.h>
-
-#include <dualquat/dualquat.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,6 +33,10 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <doctest/doctest.h>
+
+#include <dualquat/dualquat.hpp>
 
 #ifndef DUALQUAT_REFERENCE_DIR
 #error "DUALQUAT_REFERENCE_DIR (path of tests/reference, a string literal) must be defined"
@@ -317,14 +317,15 @@ Outcome evaluate(const Case& c) {
         }
         o.got = flat(dq::from_matrix(m));
         o.up_to_sign = true;
-        o.scale = dq_scale(1, std::max({real(1), vlen3(L(m[12]), L(m[13]), L(m[14])), tmag_expected(e)}));
+        o.scale =
+            dq_scale(1, std::max({real(1), vlen3(L(m[12]), L(m[13]), L(m[14])), tmag_expected(e)}));
         // No allowance: the result is defined for any block with det > 0 (its nearest rotation,
         // the polar factor), and that is what the reference computes for the exact input.
     } else if (op == "to_screw") {
         const dq::DualQuaternion<T> z = in.dual_quat();
         const dq::ScrewParameters<T> s = dq::to_screw(z);
-        o.got = {L(s.angle),       L(s.distance),    L(s.direction.x), L(s.direction.y),
-                 L(s.direction.z), L(s.moment.x),    L(s.moment.y),    L(s.moment.z)};
+        o.got = {L(s.angle),       L(s.distance), L(s.direction.x), L(s.direction.y),
+                 L(s.direction.z), L(s.moment.x), L(s.moment.y),    L(s.moment.z)};
         const real ts = std::max(real(1), tmag(z));
         // Moment m = (t x l + cot(theta/2) (t - (t.l) l)) / 2: the cotangent makes it
         // ill-conditioned at theta -> 0 and at theta -> 2 pi (the axis runs off to infinity as the
@@ -362,7 +363,8 @@ Outcome evaluate(const Case& c) {
         const bool degenerate = z.real.x == T(0) && z.real.y == T(0) && z.real.z == T(0);
         const real half = vlen3(e[1], e[2], e[3]);  // theta / 2
         const real cond =
-            degenerate ? real(1) : std::max(real(1), std::fabs(half * std::cos(half) / std::sin(half)));
+            degenerate ? real(1)
+                       : std::max(real(1), std::fabs(half * std::cos(half) / std::sin(half)));
         o.scale = dq_scale(1, std::max(real(1), tmag(z)) * cond);
         o.allowance = 2 * dq_defect(z);
     } else if (op == "exp") {
@@ -444,12 +446,12 @@ constexpr real eps() {
 real nan_max(real a, real b) { return (std::isnan(a) || std::isnan(b)) ? kNaN : std::max(a, b); }
 
 struct Verdict {
-    real err = kNaN;      // max_i |got_i - s expected_i| / scale_i (NaN if anything is not finite)
+    real err = kNaN;  // max_i |got_i - s expected_i| / scale_i (NaN if anything is not finite)
     std::size_t worst_i = 0;
     real sign = 1;
     bool pass = false;
     bool used_allowance = false;
-    std::string what;     // why it failed, if it did
+    std::string what;  // why it failed, if it did
 };
 
 Verdict judge(const Case& c, const Outcome& o, real tol) {
@@ -594,7 +596,8 @@ void run_op(const std::string& op) {
 
 }  // namespace
 
-TEST_CASE("the reference data file is complete: every operation, both precisions, hard categories") {
+TEST_CASE(
+    "the reference data file is complete: every operation, both precisions, hard categories") {
     REQUIRE_MESSAGE(data().error.empty(), data().error);
     std::map<std::pair<std::string, std::string>, std::size_t> n;
     std::map<std::string, std::size_t> per_cat;
@@ -611,8 +614,8 @@ TEST_CASE("the reference data file is complete: every operation, both precisions
         }
     }
     for (const char* cat : {"random", "identity", "pure_rotation", "pure_translation", "large_t",
-                            "angle1e-12", "angle1e-3", "near_pi", "near_2pi", "rel1e-12",
-                            "rel1e-3", "near_pi_pos", "near_pi_neg", "antipodal", "dot_zero"}) {
+                            "angle1e-12", "angle1e-3", "near_pi", "near_2pi", "rel1e-12", "rel1e-3",
+                            "near_pi_pos", "near_pi_neg", "antipodal", "dot_zero"}) {
         CAPTURE(cat);
         CHECK(per_cat[cat] > 0);
     }
@@ -632,7 +635,9 @@ TEST_CASE("transform_vector matches the 80-digit reference on every category") {
 TEST_CASE("the dual quaternion product matches the 80-digit reference on every category") {
     run_op("product");
 }
-TEST_CASE("inverse matches the 80-digit reference on unit and non-unit input") { run_op("inverse"); }
+TEST_CASE("inverse matches the 80-digit reference on unit and non-unit input") {
+    run_op("inverse");
+}
 TEST_CASE("normalize matches the 80-digit reference on non-unit input, r.d != 0 included") {
     run_op("normalize");
 }

@@ -30,7 +30,7 @@
 #define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0))
 #else
 #define DUALQUAT_ASSERT(cond, msg) \
-    ((cond) ? static_cast<void>(0)  \
+    ((cond) ? static_cast<void>(0) \
             : ::dualquat::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
 #endif
 #endif

@@ -20,7 +20,8 @@
 namespace dualquat {
 
 /// @brief The transform x' = R x + t as a dual quaternion:
-/// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
+/// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec
+/// t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
 /// @pre |unit_r| = 1 (the result is unit exactly when r is).
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> from_rotation_translation(const Quaternion<T>& unit_r,
@@ -48,7 +49,8 @@ template <class T>
     return unit_dq.real;
 }
 
-/// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v + \vec v\times\vec v_d) @f$.
+/// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v +
+/// \vec v\times\vec v_d) @f$.
 /// @pre zeta unit. (For a zeta with |r| != 1, normalize first: ERRATA E11.)
 template <class T>
 [[nodiscard]] constexpr Vector3<T> translation(const DualQuaternion<T>& unit_dq) noexcept {
@@ -86,10 +88,22 @@ template <class T>
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
     const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
     const Vector3<T> t = translation(unit_dq);
-    return {T(1) - T(2) * (yy + zz), T(2) * (xy + wz), T(2) * (xz - wy), T(0),  // column 0
-            T(2) * (xy - wz), T(1) - T(2) * (xx + zz), T(2) * (yz + wx), T(0),  // column 1
-            T(2) * (xz + wy), T(2) * (yz - wx), T(1) - T(2) * (xx + yy), T(0),  // column 2
-            t.x, t.y, t.z, T(1)};
+    return {T(1) - T(2) * (yy + zz),
+            T(2) * (xy + wz),
+            T(2) * (xz - wy),
+            T(0),  // column 0
+            T(2) * (xy - wz),
+            T(1) - T(2) * (xx + zz),
+            T(2) * (yz + wx),
+            T(0),  // column 1
+            T(2) * (xz + wy),
+            T(2) * (yz - wx),
+            T(1) - T(2) * (xx + yy),
+            T(0),  // column 2
+            t.x,
+            t.y,
+            t.z,
+            T(1)};
 }
 
 namespace detail {

@@ -58,6 +58,9 @@
 
 #include <array>
 
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
 #include <dualquat/dual_quaternion.hpp>
@@ -65,9 +68,6 @@
 #include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
 #include <dualquat/vector3.hpp>
-
-#include <glm/glm.hpp>
-#include <glm/gtc/quaternion.hpp>
 
 #if !defined(GLM_VERSION) || GLM_VERSION < 990
 #error "dualquat/glm.hpp needs GLM 0.9.9 or newer (glm::qua and glm::qualifier)"

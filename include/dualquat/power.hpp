@@ -28,7 +28,8 @@ inline constexpr T pi = T(3.141592653589793238462643383279502884L);
 
 /// X^tau for a unit X with X.real.w >= 0 (the case of every interpolator: the sign rule makes
 /// the relative motion canonical). MATH.md 4.2:
-/// @f[ X^\tau = (\cos\tau\varphi,\; S\,\vec v) + \varepsilon\,(\tau S\,w_d,\; S\,\vec v_d - G\,w_d\,\vec v) @f]
+/// @f[ X^\tau = (\cos\tau\varphi,\; S\,\vec v) + \varepsilon\,(\tau S\,w_d,\; S\,\vec v_d -
+/// G\,w_d\,\vec v) @f]
 template <class T>
 [[nodiscard]] DualQuaternion<T> pow_nonnegative(const DualQuaternion<T>& x, T tau) noexcept {
     const Vector3<T> v = vector_part(x.real);
@@ -69,7 +70,7 @@ template <class T>
         // r = -1: the translation is t = -2 v_d; screw (2 pi, |t|, l, 0) raised to tau.
         const Vector3<T> t = T(-2) * vd;
         const Vector3<T> l = full_turn_axis(t);
-        const T c = sign * std::cos(f * pi<T>);  // cos(tau pi)
+        const T c = sign * std::cos(f * pi<T>);   // cos(tau pi)
         const T sn = sign * std::sin(f * pi<T>);  // sin(tau pi)
         const T h = tau * norm(t) / T(2);
         const Vector3<T> rv = sn * l;
@@ -117,7 +118,8 @@ template <class T>
 /// translation grows like |t| / sin(theta / 2)); integer powers stay accurate. For r = -1
 /// exactly the rotation axis of a non-integer power is taken along the translation (z if none).
 template <class T>
-[[nodiscard]] DualQuaternion<T> pow(const DualQuaternion<T>& unit_dq, detail::type_identity_t<T> e) {
+[[nodiscard]] DualQuaternion<T> pow(const DualQuaternion<T>& unit_dq,
+                                    detail::type_identity_t<T> e) {
     DUALQUAT_ASSERT(is_unit(unit_dq), "pow: the dual quaternion must be unit; normalize() it");
     if (unit_dq.real.w >= T(0)) {
         return detail::pow_nonnegative(unit_dq, e);
@@ -126,9 +128,10 @@ template <class T>
 }
 
 /// @brief The logarithm of a unit dual quaternion: the pure dual vector
-/// @f[ \log\zeta = \tfrac12\hat\theta\,\hat v = \tfrac\theta2\,\vec l + \varepsilon\,\tfrac12\,(d\,\vec l + \theta\,\vec m) @f]
-/// returned as a dual quaternion with zero scalar parts: real = (0, omega), dual = (0, u).
-/// The standard se(3) twist (angular velocity, velocity of the origin) is (2 omega, 2 u).
+/// @f[ \log\zeta = \tfrac12\hat\theta\,\hat v = \tfrac\theta2\,\vec l +
+/// \varepsilon\,\tfrac12\,(d\,\vec l + \theta\,\vec m) @f] returned as a dual quaternion with zero
+/// scalar parts: real = (0, omega), dual = (0, u). The standard se(3) twist (angular velocity,
+/// velocity of the origin) is (2 omega, 2 u).
 ///
 /// Axis-free (MATH.md 4.3): phi = atan2(s, w), omega = (phi / s) v, u = (phi / s) v_d + K w_d v,
 /// K = (phi w - s) / s^3, with series for small phi.
@@ -155,9 +158,9 @@ template <class T>
         const T a = small ? T(1) + p2 * (T(1) / T(6) + p2 * T(7) / T(360)) : phi * inv_s;
         T kwd;  // K w_d
         if (phi < detail::SeriesThreshold<T>::cancelling()) {
-            kwd = (T(-1) / T(3) +
-                   p2 * (T(-2) / T(15) + p2 * (T(-2) / T(63) + p2 * T(-4) / T(675)))) *
-                  wd;
+            kwd =
+                (T(-1) / T(3) + p2 * (T(-2) / T(15) + p2 * (T(-2) / T(63) + p2 * T(-4) / T(675)))) *
+                wd;
         } else {
             kwd = (phi * w - s) * inv_s * (wd * inv_s) * inv_s;  // no s^3: see power_scalars
         }
@@ -184,10 +187,13 @@ template <class T>
 
 /// @brief The exponential of a dual quaternion. For a pure dual vector omega + eps u (scalar parts
 /// zero, as log() returns) MATH.md 4.4, with phi = |omega|:
-/// @f[ \exp(\vec\omega + \varepsilon\vec u) = (\cos\varphi,\; \operatorname{sinc}\varphi\,\vec\omega) + \varepsilon\big(-\operatorname{sinc}\varphi\,(\vec\omega\cdot\vec u),\; \operatorname{sinc}\varphi\,\vec u + c(\varphi)(\vec\omega\cdot\vec u)\,\vec\omega\big) @f]
-/// c = (cos phi - sinc phi) / phi^2. The exp of any pure dual vector is a unit dual quaternion.
-/// Scalar parts a + eps b (which commute with everything) multiply the result by
-/// e^a (1 + eps b), so exp is defined on every dual quaternion.
+/// @f[ \exp(\vec\omega + \varepsilon\vec u) = (\cos\varphi,\;
+/// \operatorname{sinc}\varphi\,\vec\omega) +
+/// \varepsilon\big(-\operatorname{sinc}\varphi\,(\vec\omega\cdot\vec u),\;
+/// \operatorname{sinc}\varphi\,\vec u + c(\varphi)(\vec\omega\cdot\vec u)\,\vec\omega\big) @f] c =
+/// (cos phi - sinc phi) / phi^2. The exp of any pure dual vector is a unit dual quaternion. Scalar
+/// parts a + eps b (which commute with everything) multiply the result by e^a (1 + eps b), so exp
+/// is defined on every dual quaternion.
 template <class T>
 [[nodiscard]] DualQuaternion<T> exp(const DualQuaternion<T>& a) noexcept {
     const Vector3<T> omega = vector_part(a.real);
@@ -198,7 +204,8 @@ template <class T>
     const T ou = dot(omega, u);
     const Vector3<T> rv = sc * omega;
     const Vector3<T> dv = sc * u + (c * ou) * omega;
-    const DualQuaternion<T> pure = {{std::cos(phi), rv.x, rv.y, rv.z}, {-sc * ou, dv.x, dv.y, dv.z}};
+    const DualQuaternion<T> pure = {{std::cos(phi), rv.x, rv.y, rv.z},
+                                    {-sc * ou, dv.x, dv.y, dv.z}};
     if (a.real.w == T(0) && a.dual.w == T(0)) {
         return pure;
     }

@@ -60,8 +60,8 @@ template <class T>
 }
 
 /// @brief Hamilton product
-/// @f[ q_1 q_2 = (w_1 w_2 - \vec v_1\cdot\vec v_2,\; w_1\vec v_2 + w_2\vec v_1 + \vec v_1\times\vec v_2) @f]
-/// As rotations, `a * b` applies b first.
+/// @f[ q_1 q_2 = (w_1 w_2 - \vec v_1\cdot\vec v_2,\; w_1\vec v_2 + w_2\vec v_1 + \vec v_1\times\vec
+/// v_2) @f] As rotations, `a * b` applies b first.
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a,
                                                 const Quaternion<T>& b) noexcept {
@@ -142,7 +142,8 @@ template <class T>
 /// @f[ \vec u = \vec q\times v + w\,v,\qquad R v = v + 2\,\vec q\times\vec u @f]
 /// (18 multiplications; equal to q v q* for unit q.)
 template <class T>
-[[nodiscard]] constexpr Vector3<T> rotate(const Quaternion<T>& unit_q, const Vector3<T>& v) noexcept {
+[[nodiscard]] constexpr Vector3<T> rotate(const Quaternion<T>& unit_q,
+                                          const Vector3<T>& v) noexcept {
     const Vector3<T> q = vector_part(unit_q);
     const Vector3<T> u = cross(q, v) + unit_q.w * v;
     return v + T(2) * cross(q, u);

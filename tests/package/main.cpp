@@ -1,6 +1,7 @@
 // Consumer of an installed / add_subdirectory'd dualquat (see CMakeLists.txt here).
 // Returns 0 iff transforming p by the pure translation (1,2,3) gives p + (1,2,3).
 #include <cmath>
+
 #include <dualquat/dualquat.hpp>
 
 #ifdef DUALQUAT_PACKAGE_TEST_GLM

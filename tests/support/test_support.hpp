@@ -45,16 +45,24 @@ constexpr bool is_float_v = std::is_same_v<T, float>;
 
 /// A single operation against an independent reference (conversions, transforms, exp/log, ...).
 template <class T>
-constexpr T single_op_tol() { return is_float_v<T> ? T(1e-5) : T(1e-12); }
+constexpr T single_op_tol() {
+    return is_float_v<T> ? T(1e-5) : T(1e-12);
+}
 /// Chained property tests (invariances, symmetry, constant twist, group law).
 template <class T>
-constexpr T chained_tol() { return is_float_v<T> ? T(5e-5) : T(1e-11); }
+constexpr T chained_tol() {
+    return is_float_v<T> ? T(5e-5) : T(1e-11);
+}
 /// Unit checks | |r|^2 - 1 | and |r.d| / max(1, |t|).
 template <class T>
-constexpr T unit_tol() { return is_float_v<T> ? T(1e-5) : T(1e-12); }
+constexpr T unit_tol() {
+    return is_float_v<T> ? T(1e-5) : T(1e-12);
+}
 /// Angles obtained through atan2.
 template <class T>
-constexpr T angle_tol() { return is_float_v<T> ? T(2e-6) : T(1e-12); }
+constexpr T angle_tol() {
+    return is_float_v<T> ? T(2e-6) : T(1e-12);
+}
 
 inline const real pi = 3.141592653589793238462643383279502884L;
 
@@ -216,8 +224,7 @@ dq::DualQuaternion<T> random_pose(Rng& rng, double max_translation = 10) {
 /// translation); random global sign. The product is formed in reference precision.
 template <class T>
 dq::DualQuaternion<T> pose_with_relative_angle(Rng& rng, const dq::DualQuaternion<T>& a,
-                                               double relative_angle,
-                                               double max_translation = 10) {
+                                               double relative_angle, double max_translation = 10) {
     const ref::Quat rx = ref::axis_angle(random_direction(rng), static_cast<real>(relative_angle));
     ref::Dq b = ref::of(a) * ref::from_rt(rx, random_vector(rng, max_translation));
     if (rng.coin()) b = -b;
@@ -343,9 +350,13 @@ private:
 };
 
 template <class T, bool P>
-bool operator==(const dq::DualQuaternion<T>& a, const Approx<T, P>& m) { return m.matches(a); }
+bool operator==(const dq::DualQuaternion<T>& a, const Approx<T, P>& m) {
+    return m.matches(a);
+}
 template <class T, bool P>
-bool operator!=(const dq::DualQuaternion<T>& a, const Approx<T, P>& m) { return m.differs(a); }
+bool operator!=(const dq::DualQuaternion<T>& a, const Approx<T, P>& m) {
+    return m.differs(a);
+}
 
 /// Same rigid transform up to the global sign. `scale`: the translation magnitudes that went into
 /// the computation, if larger than the expected one (errors are absolute in |t|).
@@ -371,7 +382,8 @@ struct ErrorReport {
         if (std::getenv("DUALQUAT_REPORT") == nullptr || entries.empty()) return;
         std::printf("\nworst errors (rotation absolute, translation relative to max(1,|t|)):\n");
         for (const auto& [name, e] : entries) {
-            std::printf("  %-72s %11.3Le = %9.2Lf eps\n", name.c_str(), e.worst, e.worst / e.epsilon);
+            std::printf("  %-72s %11.3Le = %9.2Lf eps\n", name.c_str(), e.worst,
+                        e.worst / e.epsilon);
         }
     }
 };
@@ -396,10 +408,9 @@ std::string to_string(const dq::DualQuaternion<T>& z) {
     std::ostringstream os;
     os.precision(std::numeric_limits<T>::max_digits10);
     const ref::Vec t = ref::translation(ref::of(z));
-    os << "{r (" << z.real.w << ", " << z.real.x << ", " << z.real.y << ", " << z.real.z
-       << ") d (" << z.dual.w << ", " << z.dual.x << ", " << z.dual.y << ", " << z.dual.z
-       << ") t (" << static_cast<T>(t.x) << ", " << static_cast<T>(t.y) << ", "
-       << static_cast<T>(t.z) << ")}";
+    os << "{r (" << z.real.w << ", " << z.real.x << ", " << z.real.y << ", " << z.real.z << ") d ("
+       << z.dual.w << ", " << z.dual.x << ", " << z.dual.y << ", " << z.dual.z << ") t ("
+       << static_cast<T>(t.x) << ", " << static_cast<T>(t.y) << ", " << static_cast<T>(t.z) << ")}";
     return os.str();
 }
 
