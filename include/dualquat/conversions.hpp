@@ -20,8 +20,7 @@
 namespace dualquat {
 
 /// @brief The transform x' = R x + t as a dual quaternion:
-/// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec
-/// t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
+/// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
 /// @pre |unit_r| = 1 (the result is unit exactly when r is).
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> from_rotation_translation(const Quaternion<T>& unit_r,
@@ -49,8 +48,7 @@ template <class T>
     return unit_dq.real;
 }
 
-/// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v +
-/// \vec v\times\vec v_d) @f$.
+/// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v + \vec v\times\vec v_d) @f$.
 /// @pre zeta unit. (For a zeta with |r| != 1, normalize first: ERRATA E11.)
 template <class T>
 [[nodiscard]] constexpr Vector3<T> translation(const DualQuaternion<T>& unit_dq) noexcept {

@@ -115,9 +115,9 @@ template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> dual_conjugate(const DualQuaternion<T>& a) noexcept {
     return {a.real, -a.dual};
 }
-/// @brief Combined conjugate @f$ \zeta^\dagger = r^* - \varepsilon d^* @f$ (conjugate 3): the one
-/// of the point sandwich @f$ \zeta(1 + \varepsilon\vec x)\zeta^\dagger = 1 + \varepsilon(Rx + t)
-/// @f$. (The article's footnote recommends conjugate 2 for points; that is wrong, see ERRATA E2.)
+/// @brief Combined conjugate @f$ \zeta^\dagger = r^* - \varepsilon d^* @f$ (conjugate 3): the one of
+/// the point sandwich @f$ \zeta(1 + \varepsilon\vec x)\zeta^\dagger = 1 + \varepsilon(Rx + t) @f$.
+/// (The article's footnote recommends conjugate 2 for points; that is wrong, see ERRATA E2.)
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> combined_conjugate(const DualQuaternion<T>& a) noexcept {
     return {conjugate(a.real), -conjugate(a.dual)};
@@ -195,10 +195,10 @@ template <class T>
 
 /// @brief Projects any zeta with r != 0 onto the unit dual quaternions (division by the
 /// dual-number norm, MATH.md §2):
-/// @f[ \operatorname{normalize}(\zeta) = \frac{r}{|r|} + \varepsilon\Big(\frac{d}{|r|} -
-/// r\,\frac{r\cdot d}{|r|^3}\Big) @f] Afterwards |r| = 1 and r.d = 0, and the transform is the one
-/// that dividing by |r| alone would give (the part of d along r carries no transform). Unlike GLM's
-/// normalize, the result is fit for pow, log and sclerp.
+/// @f[ \operatorname{normalize}(\zeta) = \frac{r}{|r|} + \varepsilon\Big(\frac{d}{|r|} - r\,\frac{r\cdot d}{|r|^3}\Big) @f]
+/// Afterwards |r| = 1 and r.d = 0, and the transform is the one that dividing by |r| alone would
+/// give (the part of d along r carries no transform). Unlike GLM's normalize, the result is
+/// fit for pow, log and sclerp.
 /// @pre r != 0 and finite. With checks off: r = 0 or a non-finite r gives all-NaN; a
 /// non-finite dual part gives a non-finite result.
 /// @note Renormalize after long chains of products: each product adds about one ulp of defect.

@@ -15,10 +15,10 @@
 ///
 /// | interpolator | endpoints | constant speed | left-inv. | right-inv. | cost |
 /// |---|---|---|---|---|---|
-/// | seplerp | exact | yes (angle; origin moves on the chord) | yes | no (depends on body origin) |
-/// 1 atan2 + sincos | | dlb     | exact | no | yes | yes | no transcendental | | sclerp  | exact |
-/// yes (constant twist) | yes | yes | 1 atan2 + sincos | | kenlerp | exact | only for beta = 1 |
-/// yes | only for beta = 1 | sclerp + a blend |
+/// | seplerp | exact | yes (angle; origin moves on the chord) | yes | no (depends on body origin) | 1 atan2 + sincos |
+/// | dlb     | exact | no | yes | yes | no transcendental |
+/// | sclerp  | exact | yes (constant twist) | yes | yes | 1 atan2 + sincos |
+/// | kenlerp | exact | only for beta = 1 | yes | only for beta = 1 | sclerp + a blend |
 
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
@@ -51,8 +51,8 @@ template <class T>
 }  // namespace detail
 
 /// @brief Spherical linear interpolation of unit quaternions along the shortest arc:
-/// @f[ \mathrm{SLERP}(q_0, q_1, t) = q_0\,(q_0^* q_1')^t,\qquad q_1' = \pm q_1,\ q_0\cdot q_1' \ge
-/// 0 @f] (Shoemake 1985), the power by atan2 and the S of MATH.md 4.2: no acos, no division by
+/// @f[ \mathrm{SLERP}(q_0, q_1, t) = q_0\,(q_0^* q_1')^t,\qquad q_1' = \pm q_1,\ q_0\cdot q_1' \ge 0 @f]
+/// (Shoemake 1985), the power by atan2 and the S of MATH.md 4.2: no acos, no division by
 /// sin(angle), exact for equal inputs and for t = 0.
 /// @pre q0, q1 unit.
 template <class T>
@@ -67,11 +67,10 @@ template <class T>
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
 /// (K(3)):
-/// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - t)\,\vec t_A + t\,\vec t_B,\quad
-/// \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f] The body origin moves on the straight chord at
-/// constant speed while the body turns at constant angular speed. Left-invariant (a change of world
-/// frame commutes with it), not right-invariant (the result depends on which body point is the
-/// origin).
+/// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - t)\,\vec t_A + t\,\vec t_B,\quad \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f]
+/// The body origin moves on the straight chord at constant speed while the body turns at constant
+/// angular speed. Left-invariant (a change of world frame commutes with it), not right-invariant
+/// (the result depends on which body point is the origin).
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
@@ -120,13 +119,13 @@ template <class T>
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
 /// describes it (its Eq. (6) as printed gives ScLERP at beta = 0: ERRATA E6, E7), MATH.md 5.4:
-/// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - \beta)\,\vec t_{SEP}(t) +
-/// \beta\,\vec t_{ScLERP}(t),\quad \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f] beta = 0 is SEP
-/// (decoupled), beta = 1 is ScLERP (coupled); beta in (0, 1) runs between the chord and the helical
-/// arc, beta > 1 pushes the path beyond the arc (the sideways bulge is beta times the sagitta 2 |m|
-/// sin^2(theta / 4)), beta < 0 bends it the other way. The rotation is the same for every beta (the
-/// rotation parts of SEP and ScLERP are equal), endpoints are exact for every beta, and it is
-/// left-invariant; for beta != 1 not of constant speed and not right-invariant.
+/// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - \beta)\,\vec t_{SEP}(t) + \beta\,\vec t_{ScLERP}(t),\quad \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f]
+/// beta = 0 is SEP (decoupled), beta = 1 is ScLERP (coupled); beta in (0, 1) runs between the
+/// chord and the helical arc, beta > 1 pushes the path beyond the arc (the sideways bulge is beta
+/// times the sagitta 2 |m| sin^2(theta / 4)), beta < 0 bends it the other way. The rotation is the
+/// same for every beta (the rotation parts of SEP and ScLERP are equal), endpoints are exact for
+/// every beta, and it is left-invariant; for beta != 1 not of constant speed and not
+/// right-invariant.
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> kenlerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,

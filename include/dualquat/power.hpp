@@ -28,8 +28,7 @@ inline constexpr T pi = T(3.141592653589793238462643383279502884L);
 
 /// X^tau for a unit X with X.real.w >= 0 (the case of every interpolator: the sign rule makes
 /// the relative motion canonical). MATH.md 4.2:
-/// @f[ X^\tau = (\cos\tau\varphi,\; S\,\vec v) + \varepsilon\,(\tau S\,w_d,\; S\,\vec v_d -
-/// G\,w_d\,\vec v) @f]
+/// @f[ X^\tau = (\cos\tau\varphi,\; S\,\vec v) + \varepsilon\,(\tau S\,w_d,\; S\,\vec v_d - G\,w_d\,\vec v) @f]
 template <class T>
 [[nodiscard]] DualQuaternion<T> pow_nonnegative(const DualQuaternion<T>& x, T tau) noexcept {
     const Vector3<T> v = vector_part(x.real);
@@ -128,10 +127,9 @@ template <class T>
 }
 
 /// @brief The logarithm of a unit dual quaternion: the pure dual vector
-/// @f[ \log\zeta = \tfrac12\hat\theta\,\hat v = \tfrac\theta2\,\vec l +
-/// \varepsilon\,\tfrac12\,(d\,\vec l + \theta\,\vec m) @f] returned as a dual quaternion with zero
-/// scalar parts: real = (0, omega), dual = (0, u). The standard se(3) twist (angular velocity,
-/// velocity of the origin) is (2 omega, 2 u).
+/// @f[ \log\zeta = \tfrac12\hat\theta\,\hat v = \tfrac\theta2\,\vec l + \varepsilon\,\tfrac12\,(d\,\vec l + \theta\,\vec m) @f]
+/// returned as a dual quaternion with zero scalar parts: real = (0, omega), dual = (0, u).
+/// The standard se(3) twist (angular velocity, velocity of the origin) is (2 omega, 2 u).
 ///
 /// Axis-free (MATH.md 4.3): phi = atan2(s, w), omega = (phi / s) v, u = (phi / s) v_d + K w_d v,
 /// K = (phi w - s) / s^3, with series for small phi.
@@ -187,13 +185,10 @@ template <class T>
 
 /// @brief The exponential of a dual quaternion. For a pure dual vector omega + eps u (scalar parts
 /// zero, as log() returns) MATH.md 4.4, with phi = |omega|:
-/// @f[ \exp(\vec\omega + \varepsilon\vec u) = (\cos\varphi,\;
-/// \operatorname{sinc}\varphi\,\vec\omega) +
-/// \varepsilon\big(-\operatorname{sinc}\varphi\,(\vec\omega\cdot\vec u),\;
-/// \operatorname{sinc}\varphi\,\vec u + c(\varphi)(\vec\omega\cdot\vec u)\,\vec\omega\big) @f] c =
-/// (cos phi - sinc phi) / phi^2. The exp of any pure dual vector is a unit dual quaternion. Scalar
-/// parts a + eps b (which commute with everything) multiply the result by e^a (1 + eps b), so exp
-/// is defined on every dual quaternion.
+/// @f[ \exp(\vec\omega + \varepsilon\vec u) = (\cos\varphi,\; \operatorname{sinc}\varphi\,\vec\omega) + \varepsilon\big(-\operatorname{sinc}\varphi\,(\vec\omega\cdot\vec u),\; \operatorname{sinc}\varphi\,\vec u + c(\varphi)(\vec\omega\cdot\vec u)\,\vec\omega\big) @f]
+/// c = (cos phi - sinc phi) / phi^2. The exp of any pure dual vector is a unit dual quaternion.
+/// Scalar parts a + eps b (which commute with everything) multiply the result by
+/// e^a (1 + eps b), so exp is defined on every dual quaternion.
 template <class T>
 [[nodiscard]] DualQuaternion<T> exp(const DualQuaternion<T>& a) noexcept {
     const Vector3<T> omega = vector_part(a.real);

@@ -60,8 +60,8 @@ template <class T>
 }
 
 /// @brief Hamilton product
-/// @f[ q_1 q_2 = (w_1 w_2 - \vec v_1\cdot\vec v_2,\; w_1\vec v_2 + w_2\vec v_1 + \vec v_1\times\vec
-/// v_2) @f] As rotations, `a * b` applies b first.
+/// @f[ q_1 q_2 = (w_1 w_2 - \vec v_1\cdot\vec v_2,\; w_1\vec v_2 + w_2\vec v_1 + \vec v_1\times\vec v_2) @f]
+/// As rotations, `a * b` applies b first.
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a,
                                                 const Quaternion<T>& b) noexcept {

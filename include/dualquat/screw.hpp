@@ -18,8 +18,7 @@ namespace dualquat {
 
 /// @brief (theta, d, l, m): rotate by `angle` theta about the line with unit `direction` l and
 /// `moment` m = p x l (p any point of the line, l . m = 0), and translate by `distance` d along l.
-/// The point of the line nearest the origin is l x m. `distance` is a length; the pitch is d /
-/// theta.
+/// The point of the line nearest the origin is l x m. `distance` is a length; the pitch is d / theta.
 template <class T>
 struct ScrewParameters {
     T angle, distance;
@@ -30,8 +29,7 @@ using ScrewParametersf = ScrewParameters<float>;
 using ScrewParametersd = ScrewParameters<double>;
 
 /// @brief The unit dual quaternion of a screw (K(10), correct in the article):
-/// @f[ r = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\vec l),\qquad d = \big(-\tfrac
-/// d2\sin\tfrac\theta2,\; \sin\tfrac\theta2\,\vec m + \tfrac d2\cos\tfrac\theta2\,\vec l\big) @f]
+/// @f[ r = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\vec l),\qquad d = \big(-\tfrac d2\sin\tfrac\theta2,\; \sin\tfrac\theta2\,\vec m + \tfrac d2\cos\tfrac\theta2\,\vec l\big) @f]
 /// Any angle (also outside [0, 2 pi]) and any sign of the distance.
 /// @pre |direction| = 1 and direction . moment = 0 (within Tolerance<T>::unit(), the latter
 /// relative to max(1, |moment|)).
@@ -54,8 +52,7 @@ template <class T>
 /// @brief The screw parameters of a unit dual quaternion, by the robust route of MATH.md §3
 /// (not the article's K(11): its acos loses half the digits near w = 1 and its divisions by
 /// sin(theta/2) are 0/0 for a pure translation, ERRATA E9). With s = |v| and t = translation:
-/// @f[ \theta = 2\operatorname{atan2}(s, w),\quad \vec l = \vec v/s,\quad d = \vec t\cdot\vec
-/// l,\quad \vec m = \tfrac12\Big(\vec t\times\vec l + \frac{w}{s}\,(\vec t - d\,\vec l)\Big) @f]
+/// @f[ \theta = 2\operatorname{atan2}(s, w),\quad \vec l = \vec v/s,\quad d = \vec t\cdot\vec l,\quad \vec m = \tfrac12\Big(\vec t\times\vec l + \frac{w}{s}\,(\vec t - d\,\vec l)\Big) @f]
 ///
 /// The angle is that of this element, in [0, 2 pi]: -zeta gives (2 pi - theta, -d, -l, -m), the
 /// same motion about the same (reversed) line.
