@@ -8,6 +8,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include <dualquat/detail/fast_math.hpp>
+
 namespace dualquat::detail {
 
 /// Thresholds of MATH.md §7 (all verified there against a 50-digit computation). Below them the
@@ -54,38 +56,45 @@ struct PowerScalars {
 
 /// @param s |v| of X, @param w its scalar part (>= 0), @param wd the scalar of its dual part.
 /// `WithDual = false` skips g (the quaternion slerp needs only c and S).
+/// The critical path is s -> atan2 -> sincos -> S; 1/s is formed from s alone, in parallel.
 template <bool WithDual, class T>
-[[nodiscard]] PowerScalars<T> power_scalars(T s, T w, T wd, T tau) noexcept {
-    const T phi = std::atan2(s, w);
-    const T tphi = tau * phi;
-    const T c = std::cos(tphi);
-    const T sn = std::sin(tphi);
+[[nodiscard]] DUALQUAT_INLINE PowerScalars<T> power_scalars(T s, T w, T wd, T tau) noexcept {
+    const T phi = atan2_first_quadrant(s, w);
+    const SinCos<T> sc = sincos(tau * phi);
+    const T inv_s = T(1) / (s > T(0) ? s : T(1));  // only used where s > 0 (below)
     // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
-    const T x = std::fmax(T(1), std::fabs(tau)) * phi;
+    const T abs_tau = std::fabs(tau);
+    const T x = (abs_tau > T(1) ? abs_tau : T(1)) * phi;
     const T p2 = phi * phi;
     const T t2 = tau * tau;
-    const bool small = x < SeriesThreshold<T>::small();
-    // Above `small`, phi > 0 and hence s > 0: the division is safe.
-    const T inv_s = small ? T(0) : T(1) / s;
-    const T S = small ? tau * (T(1) - (t2 - T(1)) * p2 / T(6) +
-                               (t2 - T(1)) * (T(3) * t2 - T(7)) * p2 * p2 / T(360))
-                      : sn * inv_s;
+    // Below `small` the series; above it phi > 0, hence s > 0, and sin(tau phi) / s is exact to
+    // rounding (the series also covers s subnormal or 0, where the quotient loses digits).
+    // Constants as products, not quotients: a division by 6 costs as much as the whole series.
+    T S;
+    if (x < SeriesThreshold<T>::small()) {
+        const T a = t2 - T(1);
+        S = tau *
+            (T(1) - a * p2 * T(1.0L / 6) + a * (T(3) * t2 - T(7)) * (p2 * p2) * T(1.0L / 360));
+    } else {
+        S = sc.sin * inv_s;
+    }
     T g = T(0);
     if constexpr (WithDual) {
         if (x < SeriesThreshold<T>::cancelling()) {
+            const T b = t2 - T(4);
             const T G = tau * (t2 - T(1)) *
-                        (T(-1) / T(3) + (t2 - T(4)) * p2 / T(30) -
-                         (t2 - T(4)) * (T(3) * t2 - T(20)) * p2 * p2 / T(2520));
+                        (T(-1.0L / 3) + b * p2 * T(1.0L / 30) -
+                         b * (T(3) * t2 - T(20)) * (p2 * p2) * T(1.0L / 2520));
             g = G * wd;
         } else {
             // G w_d = ((tau c s - sn w) / s) (w_d / s) / s: never forms s^3, which would
             // underflow for tiny s (large |tau|) while the product is representable.
-            g = (tau * c * s - sn * w) * inv_s * (wd * inv_s) * inv_s;
+            g = (tau * sc.cos * s - sc.sin * w) * inv_s * (wd * inv_s) * inv_s;
         }
     } else {
         static_cast<void>(wd);
     }
-    return {c, S, g};
+    return {sc.cos, S, g};
 }
 
 }  // namespace dualquat::detail
