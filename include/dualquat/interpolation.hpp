@@ -22,6 +22,7 @@
 
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
+#include <dualquat/detail/fast_math.hpp>
 #include <dualquat/detail/series.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/power.hpp>
@@ -32,20 +33,64 @@ namespace dualquat {
 
 namespace detail {
 
-/// The rotation part of X^tau for a unit quaternion X with w >= 0: (cos tau phi, S v).
-/// Written with the same scalars as pow_nonnegative(), so that the real part of sclerp and
-/// slerp agree bit for bit.
+/// The shortest-path rule as a factor: -1 when r_A . r_B < 0, else +1 (0 and NaN keep B).
 template <class T>
-[[nodiscard]] Quaternion<T> rotation_pow_nonnegative(const Quaternion<T>& x, T tau) noexcept {
-    const Vector3<T> v = vector_part(x);
-    const PowerScalars<T> k = power_scalars<false>(norm(v), x.w, T(0), tau);
-    return {k.c, k.S * v.x, k.S * v.y, k.S * v.z};
+[[nodiscard]] constexpr T shortest_path_sign(T dot_ab) noexcept {
+    return dot_ab < T(0) ? T(-1) : T(1);
 }
 
-/// The shortest-path rule: B is replaced by -B when r_A . r_B < 0 (not when it is 0 or NaN).
+/// The power of the relative motion, applied to A, without forming X = A* B or the product
+/// A X^tau. For unit A and B, with w = r_A . r_B = X.real.w and w_d = r_A . d_B + d_A . r_B =
+/// X.dual.w, the products collapse (r_A r_A* = 1 and r_A d_A* + d_A r_A* = 2 r_A . d_A = 0):
+///   Q1 = r_B - w r_A                      = r_A (0, v_X),          |Q1| = |v_X| = s,
+///   Q2 = d_B - w d_A + (tau - 1) w_d r_A  = r_A (tau w_dX, v_dX) + d_A (0, v_X).
+/// The shortest-path sign sg folds into the scalars ((sg X)^tau has the scalar |w| and the same
+/// G w_d v), so no branch and no negated copy of B:
+///   A (sg X)^tau = (c r_A + S Q1) + eps (c d_A + S Q2 - g Q1),
+///   c = cos(tau phi), S = sg sin(tau phi) / s, g = G(|w|) w_d, phi = atan2(s, |w|).
+/// Q1, Q2 and everything but c, S, g are computed while atan2 and sincos run.
 template <class T>
-[[nodiscard]] constexpr bool needs_flip(const Quaternion<T>& ra, const Quaternion<T>& rb) noexcept {
-    return dot(ra, rb) < T(0);
+struct ScrewStep {
+    Quaternion<T> real, q1, q2;  // the rotation of the result; Q1; Q2 (when asked for)
+    T c, S, g;
+};
+
+template <bool WithDual, class T>
+[[nodiscard]] DUALQUAT_INLINE ScrewStep<T> screw_step(const DualQuaternion<T>& a,
+                                                      const DualQuaternion<T>& b, T t) noexcept {
+    const T w = dot(a.real, b.real);
+    const Quaternion<T> q1 = b.real - w * a.real;
+    const T sg = shortest_path_sign(w);
+    const T wd = WithDual ? dot(a.real, b.dual) + dot(a.dual, b.real) : T(0);
+    const PowerScalars<T> k = power_scalars<WithDual>(norm(q1), std::fabs(w), wd, t);
+    const T S = sg * k.S;
+    ScrewStep<T> step{k.c * a.real + S * q1, q1, {}, k.c, S, k.g};
+    if constexpr (WithDual) {
+        step.q2 = b.dual - w * a.dual + ((t - T(1)) * wd) * a.real;
+    }
+    return step;
+}
+
+/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B): with
+/// t = 2 u, u = w v_d - w_d v + v x v_d (MATH.md §1), the factors 2 and 1/2 cancel.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Vector3<T> half_chord(const DualQuaternion<T>& a,
+                                                    const DualQuaternion<T>& b, T t) noexcept {
+    const auto half_t = [](const DualQuaternion<T>& z) {
+        const Vector3<T> v = vector_part(z.real);
+        const Vector3<T> vd = vector_part(z.dual);
+        return z.real.w * vd - z.dual.w * v + cross(v, vd);
+    };
+    return (T(1) - t) * half_t(a) + t * half_t(b);
+}
+
+/// (0, h) q for a pure quaternion (0, h): 12 multiplications. With h = t/2 and q = r it is the
+/// dual part 1/2 t r of the pose (r, t).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Quaternion<T> pure_times(const Vector3<T>& h,
+                                                       const Quaternion<T>& q) noexcept {
+    const Vector3<T> v = q.w * h + cross(h, vector_part(q));
+    return {-dot(h, vector_part(q)), v.x, v.y, v.z};
 }
 
 }  // namespace detail
@@ -61,8 +106,11 @@ template <class T>
     DUALQUAT_ASSERT(std::fabs(dot(q0, q0) - T(1)) <= Tolerance<T>::unit() &&
                         std::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
                     "slerp: the quaternions must be unit; normalize() them");
-    const Quaternion<T> q1n = detail::needs_flip(q0, q1) ? -q1 : q1;
-    return q0 * detail::rotation_pow_nonnegative(conjugate(q0) * q1n, t);
+    // q0 (q0* q1')^t = c q0 + S (q1 - w q0): detail::screw_step with the dual parts left out.
+    const T w = dot(q0, q1);
+    const Quaternion<T> q = q1 - w * q0;
+    const detail::PowerScalars<T> k = detail::power_scalars<false>(norm(q), std::fabs(w), T(0), t);
+    return k.c * q0 + (detail::shortest_path_sign(w) * k.S) * q;
 }
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
@@ -76,10 +124,8 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                         detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp: inputs must be unit; normalize() them");
-    const Quaternion<T> rb = detail::needs_flip(a.real, b.real) ? -b.real : b.real;
-    const Quaternion<T> r = a.real * detail::rotation_pow_nonnegative(conjugate(a.real) * rb, t);
-    const Vector3<T> p = (T(1) - t) * translation(a) + t * translation(b);
-    return from_rotation_translation(r, p);
+    const detail::ScrewStep<T> step = detail::screw_step<false>(a, b, t);
+    return {step.real, detail::pure_times(detail::half_chord(a, b, t), step.real)};
 }
 
 /// @brief DLB, dual-quaternion linear blending (Kavan et al., "Geometric skinning with
@@ -95,7 +141,7 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                     detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb: inputs must be unit; normalize() them");
-    const T tb = detail::needs_flip(a.real, b.real) ? -t : t;
+    const T tb = detail::shortest_path_sign(dot(a.real, b.real)) * t;
     return detail::normalize_nonzero((T(1) - t) * a + tb * b);
 }
 
@@ -113,8 +159,8 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                        detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp: inputs must be unit; normalize() them");
-    const DualQuaternion<T> bn = detail::needs_flip(a.real, b.real) ? -b : b;
-    return a * detail::pow_nonnegative(conjugate(a) * bn, t);
+    const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
+    return {step.real, step.c * a.dual + step.S * step.q2 - step.g * step.q1};
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
@@ -132,11 +178,16 @@ template <class T>
                                         detail::type_identity_t<T> t,
                                         detail::type_identity_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
-    const DualQuaternion<T> bn = detail::needs_flip(a.real, b.real) ? -b : b;
-    const DualQuaternion<T> screw = a * detail::pow_nonnegative(conjugate(a) * bn, t);
-    const Vector3<T> chord = (T(1) - t) * translation(a) + t * translation(b);
-    const Vector3<T> p = (T(1) - beta) * chord + beta * translation(screw);
-    return from_rotation_translation(screw.real, p);
+    const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
+    // The rotation is shared, so the dual parts blend like the translations:
+    // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
+    const Quaternion<T> d_screw = step.c * a.dual + step.S * step.q2 - step.g * step.q1;
+    const Quaternion<T> d_chord = detail::pure_times(detail::half_chord(a, b, t), step.real);
+    const Quaternion<T> d = (T(1) - beta) * d_chord + beta * d_screw;
+    // d_chord is exactly perpendicular to r, d_screw carries the inputs' unit defect r . d with a
+    // weight below 1; beta > 1 would amplify it, call after call. The part of d along r carries
+    // no transform (MATH.md §2): drop it.
+    return {step.real, d - dot(step.real, d) * step.real};
 }
 
 }  // namespace dualquat
