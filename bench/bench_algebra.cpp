@@ -19,21 +19,9 @@ void BM_product(benchmark::State& state) {
 }
 
 template <class T>
-void BM_baseline_glm_product(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return in.ga[i] * in.gb[i]; });
-}
-
-template <class T>
 void BM_transform_point(benchmark::State& state) {
     const auto& in = inputs<T>();
     for_each_pair(state, [&](std::size_t i) { return dq::transform_point(in.a[i], in.points[i]); });
-}
-
-template <class T>
-void BM_baseline_glm_transform_point(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return in.ga[i] * in.gpoints[i]; });
 }
 
 template <class T>
@@ -42,28 +30,14 @@ void BM_normalize(benchmark::State& state) {
     for_each_pair(state, [&](std::size_t i) { return dq::normalize(in.raw[i]); });
 }
 
-template <class T>
-void BM_baseline_glm_normalize(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return glm::normalize(in.graw[i]); });
-}
-
 const dqbench::Registrar rows{[] {
     const int s = dqbench::section::algebra;
     dqbench::add(Row{"product", "dualquat"}.versus("product/glm").in_section(s), BM_product<float>,
                  BM_product<double>);
-    dqbench::add(Row{"product", "glm"}.as_baseline("GLM dualquat * dualquat").in_section(s),
-                 BM_baseline_glm_product<float>, BM_baseline_glm_product<double>);
     dqbench::add(Row{"transform_point", "dualquat"}.versus("transform_point/glm").in_section(s),
                  BM_transform_point<float>, BM_transform_point<double>);
-    dqbench::add(Row{"transform_point", "glm"}.as_baseline("GLM dualquat * vec3").in_section(s),
-                 BM_baseline_glm_transform_point<float>, BM_baseline_glm_transform_point<double>);
     dqbench::add(Row{"normalize", "dualquat"}.versus("normalize/glm").in_section(s),
                  BM_normalize<float>, BM_normalize<double>);
-    dqbench::add(Row{"normalize", "glm"}
-                     .as_baseline("GLM normalize: q / |r|, dual part not orthogonalized")
-                     .in_section(s),
-                 BM_baseline_glm_normalize<float>, BM_baseline_glm_normalize<double>);
 }};
 
 }  // namespace

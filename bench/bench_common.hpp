@@ -267,6 +267,23 @@ struct Inputs {
     }
 };
 
+#if defined(__GNUC__) || defined(__clang__)
+#define DQBENCH_KERNEL __attribute__((noinline, flatten))
+#else
+#define DQBENCH_KERNEL
+#endif
+
+/// One call of the operation under test, compiled on its own: everything it calls is inlined
+/// into it (flatten), and it is not inlined into the timing loop (noinline). Every kernel, ours
+/// and the baselines', gets the same treatment, so the numbers do not depend on GCC's per-file
+/// inlining budget or on what else the loop contains: without it the textbook ScLERP moved
+/// between 51 and 66 ns with the contents of its source file, and KenLERP (beta = 2) between 38
+/// and 64 ns with the constant beta folded into the loop.
+template <class Op>
+DQBENCH_KERNEL auto call_kernel(const Op& op, std::size_t i) {
+    return op(i);
+}
+
 /// The inputs of precision T, built on first use (outside every timing loop).
 template <class T>
 const Inputs<T>& inputs() {
@@ -277,11 +294,12 @@ const Inputs<T>& inputs() {
 /// The timing loop: one operation per iteration on pair i, cycling through the 1024 pairs; the
 /// result goes through DoNotOptimize (the non-const overload, the one every benchmark version
 /// keeps undeprecated). Items = operations, so items_per_second is operations per second.
+/// The operation runs through call_kernel() (above).
 template <class Op>
 inline void for_each_pair(benchmark::State& state, Op&& op) {
     std::size_t i = 0;
     for (auto _ : state) {
-        auto result = op(i);
+        auto result = call_kernel(op, i);
         benchmark::DoNotOptimize(result);
         i = (i + 1) & (pair_count - 1);
     }

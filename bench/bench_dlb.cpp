@@ -17,24 +17,10 @@ void BM_dlb(benchmark::State& state) {
     for_each_pair(state, [&](std::size_t i) { return dq::dlb(in.a[i], in.b[i], in.t[i]); });
 }
 
-template <class T>
-void BM_baseline_glm_dlb(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) {
-        return glm::normalize(glm::lerp(in.ga[i], in.gb[i], in.t[i]));
-    });
-}
-
 const dqbench::Registrar rows{[] {
     const int s = dqbench::section::dlb;
     dqbench::add(Row{"dlb", "dualquat"}.versus("dlb/glm", 1.10).frame().in_section(s),
                  BM_dlb<float>, BM_dlb<double>);
-    dqbench::add(
-        Row{"dlb", "glm"}
-            .as_baseline("GLM 0.9.9.8 normalize(lerp): / |r|, dual part not orthogonalized")
-            .frame()
-            .in_section(s),
-        BM_baseline_glm_dlb<float>, BM_baseline_glm_dlb<double>);
 }};
 
 }  // namespace

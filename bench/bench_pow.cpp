@@ -18,18 +18,10 @@ void BM_pow(benchmark::State& state) {
     for_each_pair(state, [&](std::size_t i) { return dq::pow(in.rel[i], in.t[i]); });
 }
 
-template <class T>
-void BM_baseline_textbook_pow(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return textbook::pow(in.rel[i], in.t[i]); });
-}
-
 const dqbench::Registrar rows{[] {
     const int s = dqbench::section::pow;
     dqbench::add(Row{"pow", "dualquat"}.versus("pow/textbook").in_section(s), BM_pow<float>,
                  BM_pow<double>);
-    dqbench::add(Row{"pow", "textbook"}.as_baseline("textbook power: Eq. 11 + 13").in_section(s),
-                 BM_baseline_textbook_pow<float>, BM_baseline_textbook_pow<double>);
 }};
 
 }  // namespace

@@ -18,22 +18,10 @@ void BM_sclerp(benchmark::State& state) {
     for_each_pair(state, [&](std::size_t i) { return dq::sclerp(in.a[i], in.b[i], in.t[i]); });
 }
 
-template <class T>
-void BM_baseline_textbook_sclerp(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state,
-                  [&](std::size_t i) { return textbook::sclerp(in.a[i], in.b[i], in.t[i]); });
-}
-
 const dqbench::Registrar rows{[] {
     const int s = dqbench::section::sclerp;
     dqbench::add(Row{"sclerp", "dualquat"}.versus("sclerp/textbook", 0.70).frame().in_section(s),
                  BM_sclerp<float>, BM_sclerp<double>);
-    dqbench::add(Row{"sclerp", "textbook"}
-                     .as_baseline("textbook ScLERP: acos, Eq. 11 + 13 + 14, flip")
-                     .frame()
-                     .in_section(s),
-                 BM_baseline_textbook_sclerp<float>, BM_baseline_textbook_sclerp<double>);
 }};
 
 }  // namespace

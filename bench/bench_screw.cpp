@@ -19,12 +19,6 @@ void BM_to_screw(benchmark::State& state) {
 }
 
 template <class T>
-void BM_baseline_textbook_to_screw(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return textbook::to_screw(in.a[i]); });
-}
-
-template <class T>
 void BM_from_screw(benchmark::State& state) {
     const auto& in = inputs<T>();
     for_each_pair(state, [&](std::size_t i) { return dq::from_screw(in.screws[i]); });
@@ -34,10 +28,6 @@ const dqbench::Registrar rows{[] {
     const int s = dqbench::section::screw;
     dqbench::add(Row{"to_screw", "dualquat"}.versus("to_screw/textbook").in_section(s),
                  BM_to_screw<float>, BM_to_screw<double>);
-    dqbench::add(Row{"to_screw", "textbook"}
-                     .as_baseline("textbook Eq. 11: acos, / sin(theta/2)")
-                     .in_section(s),
-                 BM_baseline_textbook_to_screw<float>, BM_baseline_textbook_to_screw<double>);
     dqbench::add(Row{"from_screw", "dualquat"}.describe("Eq. 10").in_section(s),
                  BM_from_screw<float>, BM_from_screw<double>);
 }};

@@ -17,21 +17,10 @@ void BM_seplerp(benchmark::State& state) {
     for_each_pair(state, [&](std::size_t i) { return dq::seplerp(in.a[i], in.b[i], in.t[i]); });
 }
 
-template <class T>
-void BM_baseline_textbook_sep(benchmark::State& state) {
-    const auto& in = inputs<T>();
-    for_each_pair(state, [&](std::size_t i) { return textbook::sep(in.a[i], in.b[i], in.t[i]); });
-}
-
 const dqbench::Registrar rows{[] {
     const int s = dqbench::section::seplerp;
     dqbench::add(Row{"seplerp", "dualquat"}.versus("seplerp/textbook", 0.80).frame().in_section(s),
                  BM_seplerp<float>, BM_seplerp<double>);
-    dqbench::add(Row{"seplerp", "textbook"}
-                     .as_baseline("textbook SEP: Eq. 1-3, acos SLERP, flip")
-                     .frame()
-                     .in_section(s),
-                 BM_baseline_textbook_sep<float>, BM_baseline_textbook_sep<double>);
 }};
 
 }  // namespace
