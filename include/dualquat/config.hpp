@@ -57,6 +57,10 @@ using type_identity_t = typename type_identity<T>::type;
 
 }  // namespace detail
 
+/// pi in the precision T (C++20 has std::numbers::pi_v).
+template <class T>
+inline constexpr T pi = T(3.141592653589793238462643383279502884L);
+
 /// @brief Comparison tolerances, one place per precision.
 ///
 /// These are for *decisions about input* (is this unit?), never for switching formulas: the

@@ -60,12 +60,17 @@ template <class T>
 }
 
 /// @brief x' = R x + t, in closed form (no quaternion products; equal to the sandwich
-/// zeta (1 + eps x) zeta^dagger with the combined conjugate, MATH.md §1).
+/// zeta (1 + eps x) zeta^dagger with the combined conjugate, MATH.md §1):
+/// @f[ x' = x + 2\,\big(\vec v\times(\vec v\times x + w\,x + \vec v_d) + w\,\vec v_d - w_d\,\vec v\big) @f]
+/// (R x = x + 2 v x (v x x + w x) and t = 2 (w v_d - w_d v + v x v_d) share one cross product.)
 /// @pre zeta unit.
 template <class T>
 [[nodiscard]] constexpr Vector3<T> transform_point(const DualQuaternion<T>& unit_dq,
                                                    const Vector3<T>& p) noexcept {
-    return rotate(unit_dq.real, p) + translation(unit_dq);
+    const Vector3<T> v = vector_part(unit_dq.real);
+    const Vector3<T> vd = vector_part(unit_dq.dual);
+    const T w = unit_dq.real.w;
+    return p + T(2) * (cross(v, cross(v, p) + w * p + vd) + w * vd - unit_dq.dual.w * v);
 }
 
 /// @brief x' = R x: directions and normals are rotated, never translated.

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include <dualquat/config.hpp>
+#include <dualquat/detail/fast_math.hpp>
 #include <dualquat/quaternion.hpp>
 
 namespace dualquat {
@@ -172,23 +173,35 @@ template <class T>
            n2 <= std::numeric_limits<T>::max() / T(16);
 }
 
-// The projection of normalize() for r != 0. Outside the safe range of |r|^2 (|r| below ~1e-154
-// or above ~1e154 in double) it first divides by the largest component of r: the result does
-// not depend on a positive scale factor.
+// The projection of normalize() for r != 0, when |r|^2 is outside the safe range (|r| below
+// ~1e-154 or above ~1e154 in double): divide by the largest component of r first (the result
+// does not depend on a positive scale factor). Out of line: it is never the hot path.
 template <class T>
-[[nodiscard]] DualQuaternion<T> normalize_nonzero(const DualQuaternion<T>& a) noexcept {
-    DualQuaternion<T> z = a;
-    T n2 = dot(z.real, z.real);
+[[nodiscard]] DUALQUAT_NOINLINE DualQuaternion<T> normalize_rescaled(
+    const DualQuaternion<T>& a) noexcept {
+    const Quaternion<T>& r = a.real;
+    const T m = std::fmax(std::fmax(std::fabs(r.w), std::fabs(r.x)),
+                          std::fmax(std::fabs(r.y), std::fabs(r.z)));
+    const DualQuaternion<T> z = (T(1) / m) * a;
+    const T n2 = dot(z.real, z.real);
+    const T inv = T(1) / std::sqrt(n2);
+    const T k = dot(z.real, z.dual) * (inv * inv);
+    return {inv * z.real, inv * (z.dual - k * z.real)};
+}
+
+// The projection of normalize() for r != 0: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
+// square root and two divisions, independent of each other (one division and two products
+// measured 6 % slower in double: a longer chain).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(
+    const DualQuaternion<T>& a) noexcept {
+    const T n2 = dot(a.real, a.real);
     if (!squared_norm_in_safe_range(n2)) {
-        const Quaternion<T>& r = a.real;
-        const T m = std::fmax(std::fmax(std::fabs(r.w), std::fabs(r.x)),
-                              std::fmax(std::fabs(r.y), std::fabs(r.z)));
-        z = (T(1) / m) * a;
-        n2 = dot(z.real, z.real);
+        return normalize_rescaled(a);
     }
     const T inv = T(1) / std::sqrt(n2);
-    const T k = dot(z.real, z.dual) / n2;  // the component of d along r, removed
-    return {inv * z.real, inv * (z.dual - k * z.real)};
+    const T k = dot(a.real, a.dual) / n2;  // the component of d along r, removed
+    return {inv * a.real, inv * (a.dual - k * a.real)};
 }
 
 }  // namespace detail

@@ -71,6 +71,13 @@ template <bool WithDual, class T>
     return step;
 }
 
+/// The dual part of A (sg X)^tau from a screw_step<true>: c d_A + S Q2 - g Q1.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Quaternion<T> screw_dual(const DualQuaternion<T>& a,
+                                                       const ScrewStep<T>& step) noexcept {
+    return step.c * a.dual + step.S * step.q2 - step.g * step.q1;
+}
+
 /// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B): with
 /// t = 2 u, u = w v_d - w_d v + v x v_d (MATH.md §1), the factors 2 and 1/2 cancel.
 template <class T>
@@ -160,7 +167,7 @@ template <class T>
                                        detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp: inputs must be unit; normalize() them");
     const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
-    return {step.real, step.c * a.dual + step.S * step.q2 - step.g * step.q1};
+    return {step.real, detail::screw_dual(a, step)};
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
@@ -181,13 +188,15 @@ template <class T>
     const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
     // The rotation is shared, so the dual parts blend like the translations:
     // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
-    const Quaternion<T> d_screw = step.c * a.dual + step.S * step.q2 - step.g * step.q1;
+    const Quaternion<T> d_screw = detail::screw_dual(a, step);
     const Quaternion<T> d_chord = detail::pure_times(detail::half_chord(a, b, t), step.real);
-    const Quaternion<T> d = (T(1) - beta) * d_chord + beta * d_screw;
-    // d_chord is exactly perpendicular to r, d_screw carries the inputs' unit defect r . d with a
-    // weight below 1; beta > 1 would amplify it, call after call. The part of d along r carries
-    // no transform (MATH.md §2): drop it.
-    return {step.real, d - dot(step.real, d) * step.real};
+    // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
+    // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
+    // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
+    // transform (MATH.md §2): remove it. (Written on d_screw alone: projecting the blended sum
+    // made GCC's SLP vectorizer emit 70 % more instructions for constant beta = 2.)
+    const T drift = beta * dot(step.real, d_screw);
+    return {step.real, (T(1) - beta) * d_chord + beta * d_screw - drift * step.real};
 }
 
 }  // namespace dualquat

@@ -14,6 +14,7 @@
 
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
+#include <dualquat/detail/fast_math.hpp>
 #include <dualquat/detail/series.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/quaternion.hpp>
@@ -22,9 +23,6 @@
 namespace dualquat {
 
 namespace detail {
-
-template <class T>
-inline constexpr T pi = T(3.141592653589793238462643383279502884L);
 
 /// X^tau for a unit X with X.real.w >= 0 (the case of every interpolator: the sign rule makes
 /// the relative motion canonical). MATH.md 4.2:
@@ -78,10 +76,10 @@ template <class T>
     }
     const Direction<T> dir = unit_direction(v);  // s without underflow
     const T s = dir.length;
-    const T delta = std::atan2(s, -w);
-    const T psi = f * pi<T> - tau * delta;
-    const T c = sign * std::cos(psi);
-    const T sn = sign * std::sin(psi);
+    const T delta = atan2_first_quadrant(s, -w);
+    const SinCos<T> trig = sincos(f * pi<T> - tau * delta);
+    const T c = sign * trig.cos;
+    const T sn = sign * trig.sin;
     T S;
     T g;
     const T x = std::fmax(T(1), std::fabs(tau)) * delta;
@@ -149,7 +147,7 @@ template <class T>
     Vector3<T> u;
     if (w >= T(0)) {
         const T s = norm(v);
-        const T phi = std::atan2(s, w);
+        const T phi = detail::atan2_first_quadrant(s, w);
         const T p2 = phi * phi;
         const bool small = phi < detail::SeriesThreshold<T>::small();
         const T inv_s = small ? T(0) : T(1) / s;  // phi > 0 implies s > 0
@@ -167,13 +165,13 @@ template <class T>
     } else if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
         // r = -1: screw (2 pi, |t|, l, 0), log = (pi l, |t| l / 2) = (pi l, t / 2).
         const Vector3<T> t = T(-2) * vd;
-        omega = detail::pi<T> * detail::full_turn_axis(t);
+        omega = pi<T> * detail::full_turn_axis(t);
         u = T(0.5) * t;
     } else {
         // phi in (pi/2, pi): atan2 is accurate, phi w - s has no cancellation (both terms < 0).
         const detail::Direction<T> dir = detail::unit_direction(v);
         const T s = dir.length;
-        const T phi = std::atan2(s, w);
+        const T phi = pi<T> - detail::atan2_first_quadrant(s, -w);
         const T inv_s = T(1) / s;
         const T a = phi * inv_s;
         const T kwd = (phi * w - s) * inv_s * (wd * inv_s) * inv_s;
@@ -194,13 +192,13 @@ template <class T>
     const Vector3<T> omega = vector_part(a.real);
     const Vector3<T> u = vector_part(a.dual);
     const T phi = norm(omega);
-    const T sc = detail::sinc(phi);
-    const T c = detail::exp_dual_factor(phi, sc);
+    const detail::SinCos<T> trig = detail::sincos(phi);
+    const T sc = detail::sinc(phi, trig.sin);
+    const T c = detail::exp_dual_factor(phi, trig.cos, sc);
     const T ou = dot(omega, u);
     const Vector3<T> rv = sc * omega;
     const Vector3<T> dv = sc * u + (c * ou) * omega;
-    const DualQuaternion<T> pure = {{std::cos(phi), rv.x, rv.y, rv.z},
-                                    {-sc * ou, dv.x, dv.y, dv.z}};
+    const DualQuaternion<T> pure = {{trig.cos, rv.x, rv.y, rv.z}, {-sc * ou, dv.x, dv.y, dv.z}};
     if (a.real.w == T(0) && a.dual.w == T(0)) {
         return pure;
     }

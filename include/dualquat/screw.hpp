@@ -10,6 +10,7 @@
 
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
+#include <dualquat/detail/fast_math.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/quaternion.hpp>
 #include <dualquat/vector3.hpp>
@@ -41,7 +42,7 @@ template <class T>
                         std::fabs(dot(l, m)) <= Tolerance<T>::unit() * std::fmax(T(1), norm(m)),
                     "from_screw: the direction must be a unit vector perpendicular to the moment");
     const T h = screw.angle / T(2);
-    const T c = std::cos(h);
+    const T c = std::cos(h);  // glibc's sincos is as fast here: not in a dependency chain
     const T s = std::sin(h);
     const T half_d = screw.distance / T(2);
     const Vector3<T> rv = s * l;
@@ -80,13 +81,27 @@ template <class T>
         const detail::Direction<T> dir = detail::unit_direction(t);
         return {angle, dir.length, dir.unit, zero};
     }
-    const detail::Direction<T> axis = detail::unit_direction(v);  // no underflow for tiny v
+    const T s2 = dot(v, v);
+    if (detail::squared_norm_in_safe_range(s2)) {
+        // |v| above ~1e-154 (double): 1 / s and (w / s) t_perp are finite, one division.
+        const T s = std::sqrt(s2);
+        const T inv_s = T(1) / s;
+        const Vector3<T> l = inv_s * v;
+        const T d = dot(t, l);
+        const Vector3<T> m = T(0.5) * (cross(t, l) + (w * inv_s) * (t - d * l));
+        // theta = 2 atan2(s, w) in [0, 2 pi], by the library's first-quadrant atan2.
+        const T half = w >= T(0) ? detail::atan2_first_quadrant(s, w)
+                                 : pi<T> - detail::atan2_first_quadrant(s, -w);
+        return {T(2) * half, d, l, m};
+    }
+    // Tiny v: its squares underflow; scale first (unit_direction), and (w t_perp) / s rather
+    // than (w / s) t_perp: for subnormal s the cotangent overflows, and inf * 0 would be NaN
+    // where t_perp = 0.
+    const detail::Direction<T> axis = detail::unit_direction(v);
     const Vector3<T>& l = axis.unit;
     const T s = axis.length;
     const T d = dot(t, l);
     const Vector3<T> t_perp = t - d * l;
-    // (w t_perp) / s rather than (w / s) t_perp: for subnormal s the cotangent overflows, and
-    // inf * 0 would be NaN where t_perp = 0.
     const Vector3<T> m = T(0.5) * (cross(t, l) + (w * t_perp) / s);
     return {T(2) * std::atan2(s, w), d, l, m};
 }

@@ -29,6 +29,14 @@ namespace dualquat::detail {
 #define DUALQUAT_INLINE inline
 #endif
 
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQUAT_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define DUALQUAT_NOINLINE __declspec(noinline)
+#else
+#define DUALQUAT_NOINLINE
+#endif
+
 template <class T>
 struct FastMath;
 

@@ -26,24 +26,24 @@ struct SeriesThreshold {
     [[nodiscard]] static constexpr T cancelling() noexcept { return is_float ? T(0.1) : T(0.02); }
 };
 
-/// sin(x)/x.
+/// sin(x)/x, given sin(x).
 template <class T>
-[[nodiscard]] T sinc(T x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE T sinc(T x, T sin_x) noexcept {
     if (std::fabs(x) < SeriesThreshold<T>::small()) {
         const T x2 = x * x;
-        return T(1) - x2 / T(6) + x2 * x2 / T(120);
+        return T(1) - x2 * T(1.0L / 6) + x2 * x2 * T(1.0L / 120);
     }
-    return std::sin(x) / x;
+    return sin_x / x;
 }
 
-/// (cos x - sinc x) / x^2, the dual-part factor of exp (MATH.md 4.4).
+/// (cos x - sinc x) / x^2, the dual-part factor of exp (MATH.md 4.4), given cos(x) and sinc(x).
 template <class T>
-[[nodiscard]] T exp_dual_factor(T x, T sinc_x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE T exp_dual_factor(T x, T cos_x, T sinc_x) noexcept {
     if (std::fabs(x) < SeriesThreshold<T>::cancelling()) {
         const T x2 = x * x;
-        return T(-1) / T(3) + x2 * (T(1) / T(30) + x2 * (T(-1) / T(840) + x2 / T(45360)));
+        return T(-1.0L / 3) + x2 * (T(1.0L / 30) + x2 * (T(-1.0L / 840) + x2 * T(1.0L / 45360)));
     }
-    return (std::cos(x) - sinc_x) / (x * x);
+    return (cos_x - sinc_x) / (x * x);
 }
 
 /// Scalars of the power of a unit X with w >= 0 (MATH.md 4.2): with phi = atan2(s, w),
