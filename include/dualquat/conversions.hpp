@@ -115,6 +115,22 @@ namespace detail {
 template <class T>
 using Matrix3 = std::array<T, 9>;
 
+// X^T X = I to a few ulps: columns of unit length and orthogonal (NaN fails).
+template <class T>
+[[nodiscard]] bool is_orthonormal(const Matrix3<T>& x) noexcept {
+    const T tol = T(64) * std::numeric_limits<T>::epsilon();
+    for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = i; j < 3; ++j) {
+            const T c =
+                x[3 * i] * x[3 * j] + x[3 * i + 1] * x[3 * j + 1] + x[3 * i + 2] * x[3 * j + 2];
+            if (!(std::fabs(c - (i == j ? T(1) : T(0))) <= tol)) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 // The rotation nearest to a 3x3 block with positive determinant: the orthogonal factor of its
 // polar decomposition, by Newton's iteration X <- (g X + (g X)^-T) / 2 with the determinant
 // scaling g = det^(-1/3) (Higham, "Computing the polar decomposition", 1986). It converges
@@ -142,10 +158,14 @@ template <class T>
             x[i] = next;
         }
         if (change <= T(8) * std::numeric_limits<T>::epsilon()) {
-            return true;
+            // The exit test sees the last change only: a block singular to working precision
+            // can stall far from a rotation, and NaN entries are invisible to std::fmax.
+            return is_orthonormal(x);
         }
     }
-    return true;  // not reached for finite input with det > 0; the block is as good as it gets
+    // Not converged: the block is singular to working precision (det > 0 only by rounding, e.g.
+    // a column of 1e-34 next to one of 5e13 in float); what the iteration left is no rotation.
+    return false;
 }
 
 // Shepperd's method: the unit quaternion of an orthonormal 3x3 block, from the largest of
@@ -170,8 +190,11 @@ template <class T>
         const T s = std::sqrt(T(1) - r00 - r11 + r22) * T(2);  // 4 z
         q = {(r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, s / T(4)};
     }
-    // One sign for one matrix, whichever branch ran; then remove the last rounding of |q|.
-    return normalize(q.w < T(0) ? -q : q);
+    // One sign for one matrix, whichever branch ran; then remove the last rounding of |q|. (Not
+    // normalize(): its precondition check may throw, and this function is noexcept; |q| >= 1/2
+    // here, the block being orthonormal.)
+    const Quaternion<T> c = q.w < T(0) ? -q : q;
+    return (T(1) / std::sqrt(dot(c, c))) * c;
 }
 
 }  // namespace detail

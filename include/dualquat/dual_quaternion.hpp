@@ -149,7 +149,7 @@ template <class T>
     const T n2 = dot(a.real, a.real);
     const T d2 = dot(a.dual, a.dual);
     const T scale = d2 > T(1) ? std::sqrt(d2) : T(1);
-    return std::fabs(n2 - T(1)) <= tolerance && std::isfinite(d2) &&
+    return std::fabs(n2 - T(1)) <= tolerance && std::isfinite(n2) && std::isfinite(d2) &&
            std::fabs(dot(a.real, a.dual)) <= tolerance * scale;
 }
 
@@ -182,11 +182,14 @@ template <class T>
     const Quaternion<T>& r = a.real;
     const T m = std::fmax(std::fmax(std::fabs(r.w), std::fabs(r.x)),
                           std::fmax(std::fabs(r.y), std::fabs(r.z)));
-    const DualQuaternion<T> z = (T(1) / m) * a;
+    // Division, not (1 / m) *: the reciprocal overflows for subnormal m.
+    const DualQuaternion<T> z = {{r.w / m, r.x / m, r.y / m, r.z / m},
+                                 {a.dual.w / m, a.dual.x / m, a.dual.y / m, a.dual.z / m}};
     const T n2 = dot(z.real, z.real);
     const T inv = T(1) / std::sqrt(n2);
     const T k = dot(z.real, z.dual) * (inv * inv);
-    return {inv * z.real, inv * (z.dual - k * z.real)};
+    const Quaternion<T> d = z.dual - k * z.real;
+    return {inv * z.real, inv * (d - (dot(z.real, d) * (inv * inv)) * z.real)};
 }
 
 // The projection of normalize() for r != 0: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
@@ -201,7 +204,15 @@ template <class T>
     }
     const T inv = T(1) / std::sqrt(n2);
     const T k = dot(a.real, a.dual) / n2;  // the component of d along r, removed
-    return {inv * a.real, inv * (a.dual - k * a.real)};
+    Quaternion<T> d = a.dual - k * a.real;
+    // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
+    // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
+    // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to
+    // eps^2 |k| |r|. (A branch, taken for such data only: the pass costs 50 % of a DLB.)
+    if (std::fabs(k) > T(64)) {
+        d = d - (dot(a.real, d) / n2) * a.real;
+    }
+    return {inv * a.real, inv * d};
 }
 
 }  // namespace detail
@@ -226,6 +237,18 @@ template <class T>
     if (!usable) {
         return detail::nan_dual_quaternion<T>();
     }
+#if defined(__FAST_MATH__)
+    // Under -ffast-math 1 / sqrt(1) is 0.99999994 in float (RSQRTSS and one Newton step), and a
+    // pose renormalized every frame drifted by 3.4e-4 relative in 10^4 frames: a pose that is
+    // unit to rounding already is returned as it is. (Without -ffast-math normalize() is a fixed
+    // point anyway and this test would cost every call.)
+    const Quaternion<T>& d = a.dual;
+    const T e4 = T(4) * std::numeric_limits<T>::epsilon();
+    const T d1 = std::fabs(d.w) + std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+    if (std::fabs(dot(r, r) - T(1)) <= e4 && std::fabs(dot(r, d)) <= e4 * d1) {
+        return a;
+    }
+#endif
     return detail::normalize_nonzero(a);
 }
 
@@ -236,7 +259,13 @@ template <class T>
     if (!detail::is_finite(a.real) || !detail::is_finite(a.dual) || a.real == Quaternion<T>{}) {
         return std::nullopt;
     }
-    return detail::normalize_nonzero(a);
+    const DualQuaternion<T> z = detail::normalize_nonzero(a);
+    // Not representable as a unit dual quaternion (|d|^2 overflows, or the dual part along r is
+    // beyond what the projection resolves): unusable by pow, log and the interpolators.
+    if (!is_unit(z)) {
+        return std::nullopt;
+    }
+    return z;
 }
 
 /// @brief The inverse of any zeta with r != 0:

@@ -162,6 +162,11 @@ template <class T>
 /// @pre a, b unit.
 /// @note For a relative rotation of exactly pi the direction is ambiguous (B is kept); near pi a
 /// tiny change of B can flip it.
+/// @note The result's r . d carries the rounding of the inputs' translations, about
+/// eps max(|t_A|, |t_B|), and is_unit() weighs it against the result's own translation: from
+/// far poses to one near the origin in float (max |t| above ~700) a debug build's precondition
+/// check on the next call may reject it; normalize() such a result first. (Removing it always
+/// costs 12-25 % of a sclerp; dlb, kenlerp and seplerp do not have this limit.)
 template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                        detail::type_identity_t<T> t) {

@@ -64,8 +64,9 @@ template <class T>
     const T f = tau - k;  // exact
     const T sign = std::fmod(k, T(2)) == T(0) ? T(1) : T(-1);
     if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
-        // r = -1: the translation is t = -2 v_d; screw (2 pi, |t|, l, 0) raised to tau.
-        const Vector3<T> t = T(-2) * vd;
+        // r = -1: the translation is t = -2 v_d; screw (2 pi, |t|, l, 0) raised to tau. Read as
+        // translation() does, so that NaN in w_d (0 for unit input) reaches the result.
+        const Vector3<T> t = translation(z);
         const Vector3<T> l = full_turn_axis(t);
         const T c = sign * std::cos(f * pi<T>);   // cos(tau pi)
         const T sn = sign * std::sin(f * pi<T>);  // sin(tau pi)
@@ -81,7 +82,7 @@ template <class T>
     const T c = sign * trig.cos;
     const T sn = sign * trig.sin;
     T S;
-    T g;
+    Vector3<T> gv{};  // g v
     const T x = std::fmax(T(1), std::fabs(tau)) * delta;
     if (f == T(0) && x < SeriesThreshold<T>::cancelling()) {
         // Integer tau near a full turn: S = -sign S0(delta), G = sign G0(delta) with the
@@ -89,14 +90,16 @@ template <class T>
         // power_scalars(s, -w, ...) evaluates S0(delta) and G0(delta) w_d (as cos delta = -w).
         const PowerScalars<T> k0 = power_scalars<true>(s, -w, wd, tau);
         S = -sign * k0.S;
-        g = sign * k0.g;
+        gv = (sign * k0.g) * v;
     } else {
         const T inv_s = T(1) / s;
         S = sn * inv_s;
-        g = (tau * c * s - sn * w) * inv_s * (wd * inv_s) * inv_s;
+        // g v = ((tau c s - sn w) / s) (w_d / s) l with l = v / s: g alone (~ 1 / s^3)
+        // overflows for tiny s where g v is representable.
+        gv = ((tau * c * s - sn * w) * inv_s * (wd * inv_s)) * dir.unit;
     }
     const Vector3<T> rv = S * v;
-    const Vector3<T> dv = S * vd - g * v;
+    const Vector3<T> dv = S * vd - gv;
     return {{c, rv.x, rv.y, rv.z}, {tau * S * wd, dv.x, dv.y, dv.z}};
 }
 
@@ -143,8 +146,8 @@ template <class T>
     const Vector3<T> vd = vector_part(unit_dq.dual);
     const T w = unit_dq.real.w;
     const T wd = unit_dq.dual.w;
-    Vector3<T> omega;
-    Vector3<T> u;
+    Vector3<T> omega{};
+    Vector3<T> u{};
     if (w >= T(0)) {
         const T s = norm(v);
         const T phi = detail::atan2_first_quadrant(s, w);
@@ -164,7 +167,7 @@ template <class T>
         u = a * vd + kwd * v;
     } else if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
         // r = -1: screw (2 pi, |t|, l, 0), log = (pi l, |t| l / 2) = (pi l, t / 2).
-        const Vector3<T> t = T(-2) * vd;
+        const Vector3<T> t = translation(unit_dq);  // -2 v_d; NaN in w_d propagates
         omega = pi<T> * detail::full_turn_axis(t);
         u = T(0.5) * t;
     } else {
@@ -173,10 +176,11 @@ template <class T>
         const T s = dir.length;
         const T phi = pi<T> - detail::atan2_first_quadrant(s, -w);
         const T inv_s = T(1) / s;
-        const T a = phi * inv_s;
-        const T kwd = (phi * w - s) * inv_s * (wd * inv_s) * inv_s;
-        omega = a * v;
-        u = a * vd + kwd * v;
+        // With l = v / s: omega = phi l, K w_d v = ((phi w - s) / s) (w_d / s) l. Forming
+        // K w_d = (phi w - s) w_d / s^3 first overflows for tiny s (float: s ~ 1e-19 with a
+        // translation of 1e5) although the product with v, ~ |t| / s, is representable.
+        omega = phi * dir.unit;
+        u = (phi * inv_s) * vd + ((phi * w - s) * inv_s * (wd * inv_s)) * dir.unit;
     }
     return {{T(0), omega.x, omega.y, omega.z}, {T(0), u.x, u.y, u.z}};
 }

@@ -104,12 +104,22 @@ template <class T>
 template <class T>
 [[nodiscard]] Quaternion<T> normalize(const Quaternion<T>& q) {
     const T n2 = dot(q, q);
-    DUALQUAT_ASSERT(n2 > T(0), "normalize(Quaternion): the quaternion is zero (or NaN)");
-    if (!(n2 > T(0))) {
+    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) {
+        return (T(1) / std::sqrt(n2)) * q;
+    }
+    // |q|^2 underflows or overflows, or q is zero or not finite (n2 is NaN exactly when a
+    // component is): divide by the largest component first, the result does not depend on a
+    // positive scale factor. Division, not a reciprocal: 1 / m overflows for subnormal m.
+    const T m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
+                          std::fmax(std::fabs(q.y), std::fabs(q.z)));
+    const bool usable = !std::isnan(n2) && m > T(0) && m <= std::numeric_limits<T>::max();
+    DUALQUAT_ASSERT(usable, "normalize(Quaternion): the quaternion is zero or not finite");
+    if (!usable) {
         const T nan = std::numeric_limits<T>::quiet_NaN();
         return {nan, nan, nan, nan};
     }
-    return (T(1) / std::sqrt(n2)) * q;
+    const Quaternion<T> s = {q.w / m, q.x / m, q.y / m, q.z / m};
+    return (T(1) / std::sqrt(dot(s, s))) * s;
 }
 
 /// @brief q^-1 = q* / |q|^2 (any q != 0; for unit q prefer conjugate()).

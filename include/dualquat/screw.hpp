@@ -38,16 +38,21 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> from_screw(const ScrewParameters<T>& screw) {
     const Vector3<T>& l = screw.direction;
     const Vector3<T>& m = screw.moment;
-    DUALQUAT_ASSERT(std::fabs(dot(l, l) - T(1)) <= Tolerance<T>::unit() &&
-                        std::fabs(dot(l, m)) <= Tolerance<T>::unit() * std::fmax(T(1), norm(m)),
-                    "from_screw: the direction must be a unit vector perpendicular to the moment");
+    DUALQUAT_ASSERT(std::fabs(dot(l, l) - T(1)) <= Tolerance<T>::unit(),
+                    "from_screw: the direction must be a unit vector");
     const T h = screw.angle / T(2);
     const T c = std::cos(h);  // glibc's sincos is as fast here: not in a dependency chain
     const T s = std::sin(h);
     const T half_d = screw.distance / T(2);
     const Vector3<T> rv = s * l;
     const Vector3<T> dv = s * m + (half_d * c) * l;
-    return {{c, rv.x, rv.y, rv.z}, {-half_d * s, dv.x, dv.y, dv.z}};
+    const DualQuaternion<T> z = {{c, rv.x, rv.y, rv.z}, {-half_d * s, dv.x, dv.y, dv.z}};
+    // l . m = 0 is checked where it matters: it enters the result as
+    // r . d = sin^2(theta / 2) (l . m), which is_unit() weighs against the translation. (l . m
+    // against |m| alone rejects to_screw()'s own output at |t| = 1e6 in float: there m carries a
+    // rounding error of about eps |t| / theta in a random direction, which sin(theta / 2) cancels.)
+    DUALQUAT_ASSERT(is_unit(z), "from_screw: the moment must be perpendicular to the direction");
+    return z;
 }
 
 /// @brief The screw parameters of a unit dual quaternion, by the robust route of MATH.md §3

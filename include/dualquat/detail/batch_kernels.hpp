@@ -310,7 +310,10 @@ struct BatchMath {
                                         n2 <= std::numeric_limits<T>::max() / T(16)));
         const V inv = T(1) / L::sqrt(n2);
         const V k = lane_dot(z.real, z.dual) / n2;
-        return {inv * z.real, inv * (z.dual - k * z.real)};
+        // As normalize_nonzero(): a second pass for what the first one leaves of a large k.
+        const Quat d = z.dual - k * z.real;
+        const V k2 = L::select(L::abs(k) > T(64), lane_dot(z.real, d) / n2, splat(T(0)));
+        return {inv * z.real, inv * (d - k2 * z.real)};
     }
 
     [[nodiscard]] static DUALQUAT_INLINE DQ dlb(const DQ& a, const DQ& b, V t, M& fixup) {

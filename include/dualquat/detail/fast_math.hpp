@@ -137,6 +137,9 @@ struct SinCos {
 /// reduction to |r| <= pi/4 and two short polynomials; larger |x| and NaN go to <cmath>.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE SinCos<T> sincos(T x) noexcept {
+#if defined(__clang__)
+#pragma clang fp reassociate(off)  // -ffast-math: the three-part reduction must stay as written
+#endif
     using F = FastMath<T>;
     if (!(std::fabs(x) <= F::reduction_limit)) {
         return {std::sin(x), std::cos(x)};
@@ -144,7 +147,17 @@ template <class T>
     const T scaled = x * F::two_over_pi;
     const int k = static_cast<int>(scaled + std::copysign(T(0.5), scaled));  // nearest
     const T kf = static_cast<T>(k);
+#if defined(__FAST_MATH__) && defined(__GNUC__) && !defined(__clang__)
+    // GCC has no such pragma: under -ffast-math it folds the three parts of pi/2 into one (error
+    // eps |x| / 2, 5e4 ulps at |x| = 1e5). An empty asm makes each partial result opaque.
+    T r = x - kf * F::pio2_1;
+    __asm__("" : "+g"(r));
+    r = r - kf * F::pio2_2;
+    __asm__("" : "+g"(r));
+    r = r - kf * F::pio2_3;
+#else
     const T r = ((x - kf * F::pio2_1) - kf * F::pio2_2) - kf * F::pio2_3;
+#endif
     const T u = r * r;
     const auto& sc = F::sin_c;
     const auto& cc = F::cos_c;
