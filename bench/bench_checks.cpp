@@ -44,8 +44,7 @@ double pose_error(const DQ<T>& x, const DQ<T>& y) {
 template <class T>
 double vector_error(const dq::Vector3<T>& x, const dq::Vector3<T>& y) {
     const dq::Vector3<T> d = x - y;
-    const double e =
-        static_cast<double>(std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}));
+    const auto e = static_cast<double>(std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}));
     return std::isnan(d.x) || std::isnan(d.y) || std::isnan(d.z)
                ? std::numeric_limits<double>::quiet_NaN()
                : e;

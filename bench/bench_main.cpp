@@ -270,8 +270,7 @@ std::vector<SummaryRow> build_summary(const Collector& c, std::vector<std::strin
     std::vector<SummaryRow> rows;
     std::vector<std::string> known;
     const auto& reg = dqbench::registry();
-    for (std::size_t i = 0; i < reg.size(); ++i) {
-        const dqbench::Entry& e = reg[i];
+    for (const dqbench::Entry& e : reg) {
         known.push_back(e.name());
         if (e.precision != "float") continue;  // one summary row per (kernel, impl)
         SummaryRow s{e.row, {}, {}};
@@ -460,10 +459,10 @@ int main(int argc, char** argv) {
     std::unique_ptr<benchmark::BenchmarkReporter> display;
     std::ostream* summary_stream = &std::cout;
     if (format == "console") {
-        const bool use_color =
-            color == "auto" ? (isatty(STDOUT_FILENO) != 0 && std::getenv("TERM") != nullptr &&
-                               std::string(std::getenv("TERM")) != "dumb")
-                            : truthy(color);
+        const char* term = std::getenv("TERM");
+        const bool use_color = color == "auto" ? (isatty(STDOUT_FILENO) != 0 && term != nullptr &&
+                                                  std::string(term) != "dumb")
+                                               : truthy(color);
         int opts = benchmark::ConsoleReporter::OO_None;
         if (use_color) opts |= benchmark::ConsoleReporter::OO_Color;
         if (tabular) opts |= benchmark::ConsoleReporter::OO_Tabular;

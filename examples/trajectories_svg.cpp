@@ -187,8 +187,8 @@ int main(int argc, char** argv) {
               "origin's path from the chord (SEP) to the screw (ScLERP) and beyond.");
     // Row 1: SEP, DLB, ScLERP and all origin paths; row 2: KenLERP beta = 0, 0.5, 1, 2.
     for (int i = 0; i < 8; ++i) {
-        const View v{gap + (i % 4) * (panel_w + gap), intro + (i / 4) * (panel_h + gap), scale,
-                     xmin, ymax};
+        const View v{gap + (i % 4) * (panel_w + gap), intro + (i >= 4 ? 1 : 0) * (panel_h + gap),
+                     scale, xmin, ymax};
         if (i == 3) {
             decorate(f, v, panel_h, xmax, ymin, "All origin paths",
                      "DLB runs on ScLERP's path; KenLERP 0, 1 dotted", "#333");

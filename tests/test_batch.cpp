@@ -130,10 +130,24 @@ bool same_bits(const DQ<T>& a, const DQ<T>& b) {
                                 a.dual.w, a.dual.x, a.dual.y, a.dual.z};
     const std::array<T, 8> y = {b.real.w, b.real.x, b.real.y, b.real.z,
                                 b.dual.w, b.dual.x, b.dual.y, b.dual.z};
+#if defined(__FAST_MATH__)
+    // -ffast-math lets the compiler reassociate each instantiation (shared or per-element t, the
+    // remainder) its own way: equal to a few ulps of the pose there, not bit for bit (the
+    // fastmath preset).
+    T scale = T(1);
+    for (std::size_t i = 0; i < 8; ++i) scale = std::max({scale, std::fabs(x[i]), std::fabs(y[i])});
+    for (std::size_t i = 0; i < 8; ++i) {
+        if (!(std::fabs(x[i] - y[i]) <= T(16) * std::numeric_limits<T>::epsilon() * scale)) {
+            return false;
+        }
+    }
+    return true;
+#else
     for (std::size_t i = 0; i < 8; ++i) {
         if (!same_bits(x[i], y[i])) return false;
     }
     return true;
+#endif
 }
 template <class T>
 bool same_bits(const Vec<T>& a, const Vec<T>& b) {

@@ -94,7 +94,7 @@ TEST_SUITE("fast math") {
         using F = dq::detail::FastMath<T>;
         Rng rng(43);
         real ws = 0, wc = 0;
-        const double limit = static_cast<double>(F::reduction_limit);
+        const auto limit = static_cast<double>(F::reduction_limit);
         for (int i = 0; i < 200000; ++i) {
             check_sincos(rng.uniform(T(-4), T(4)), ws, wc);  // the interpolators' range
             check_sincos(static_cast<T>(rng.uniform(-limit, limit)), ws, wc);

@@ -114,7 +114,7 @@ private:
 
 template <class T, glm::qualifier Q>
 glm::qua<T, Q> glm_quat(T w, T x, T y, T z) {
-    glm::qua<T, Q> q;
+    glm::qua<T, Q> q{};
     q.w = w;
     q.x = x;
     q.y = y;
@@ -514,6 +514,7 @@ TEST_SUITE("glm") {
         CAPTURE(kConfig);
         const glm::quat q = glm_quat<float, glm::defaultp>(1, 2, 3, 4);
         float first = 0;
+        // NOLINTNEXTLINE(bugprone-undefined-memory-manipulation): reads the layout on purpose
         std::memcpy(&first, &q, sizeof first);
 #if GLM_VERSION_MAJOR == 0 && GLM_VERSION_MINOR == 9 && GLM_VERSION_PATCH == 9 && \
     GLM_VERSION_REVISION <= 8
