@@ -306,14 +306,15 @@ struct BatchMath {
     /// (r tiny, huge, zero or not finite) are fixup lanes.
     [[nodiscard]] static DUALQUAT_INLINE DQ normalize(const DQ& z, M& fixup) {
         const V n2 = lane_dot(z.real, z.real);
-        fixup = L::mask_not(L::mask_and(n2 >= std::numeric_limits<T>::min() * T(16),
-                                        n2 <= std::numeric_limits<T>::max() / T(16)));
         const V inv = T(1) / L::sqrt(n2);
         const V k = lane_dot(z.real, z.dual) / n2;
-        // As normalize_nonzero(): a second pass for what the first one leaves of a large k.
-        const Quat d = z.dual - k * z.real;
-        const V k2 = L::select(L::abs(k) > T(64), lane_dot(z.real, d) / n2, splat(T(0)));
-        return {inv * z.real, inv * (d - k2 * z.real)};
+        // Lanes where normalize_nonzero() makes its second projection pass (|k| > 64: a large
+        // component along r removed) are fixup lanes too: rare, and a pass here for every lane
+        // cost 20 % of a DLB.
+        fixup = L::mask_or(L::mask_not(L::mask_and(n2 >= std::numeric_limits<T>::min() * T(16),
+                                                   n2 <= std::numeric_limits<T>::max() / T(16))),
+                           L::abs(k) > T(64));
+        return {inv * z.real, inv * (z.dual - k * z.real)};
     }
 
     [[nodiscard]] static DUALQUAT_INLINE DQ dlb(const DQ& a, const DQ& b, V t, M& fixup) {
