@@ -21,7 +21,9 @@
 
 namespace dualquat::detail {
 
-#if defined(__GNUC__) || defined(__clang__)
+// Forced inlining only when optimizing: at -O0 (debug builds, sanitizers) it only multiplies
+// compile time and memory (the batch tests under ASan: > 7 minutes and 7.5 GB with it).
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__)
 #define DUALQUAT_INLINE inline __attribute__((always_inline))
 #elif defined(_MSC_VER)
 #define DUALQUAT_INLINE __forceinline
