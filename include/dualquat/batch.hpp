@@ -39,6 +39,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <string>
 #include <type_traits>
 
 #include <dualquat/config.hpp>
@@ -368,6 +369,18 @@ void pair_loop(const Op& op, const In& a, const In& b, const typename L::value_t
     }
 }
 
+/// The preconditions of the pair functions (checked for every element before anything is
+/// written), then pair_loop(). `name` is the public function's, for the messages.
+template <class L, bool PerElement, class Op, class In, class Out>
+void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
+                       const typename L::value_type* t, const Out& out, std::size_t n) {
+    DUALQUAT_ASSERT(n == 0 || (a.non_null() && b.non_null() && out.non_null() && t != nullptr),
+                    (std::string(name) + ": null pointer").c_str());
+    DUALQUAT_ASSERT(all_unit(a, n) && all_unit(b, n),
+                    (std::string(name) + ": inputs must be unit; normalize() them").c_str());
+    pair_loop<L, PerElement>(op, a, b, t, out, n);
+}
+
 template <class L, class In, class Out>
 DUALQUAT_INLINE void normalize_block(const In& in, const Out& out, std::size_t i) {
     using T = typename L::value_type;
@@ -469,55 +482,35 @@ inline namespace DUALQUAT_BATCH_ABI {
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
             DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::sclerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::sclerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchSclerp{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::sclerp", detail::BatchSclerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, t,
+        detail::AosOut<T>{out}, n);
 }
 /// @brief out[i] = sclerp(a[i], b[i], t) for i < n: one t for the whole batch.
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
             DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::sclerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::sclerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchSclerp{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::sclerp", detail::BatchSclerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
+        detail::AosOut<T>{out}, n);
 }
 /// @brief sclerp on eight component arrays (batch::Components), t per element.
 template <class T>
 void sclerp(detail::type_identity_t<Components<const T>> a,
             detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
             std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::sclerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::sclerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchSclerp{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::sclerp", detail::BatchSclerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, t,
+        detail::SoaOut<T>{out}, n);
 }
 /// @brief sclerp on eight component arrays, one t for the batch.
 template <class T>
 void sclerp(detail::type_identity_t<Components<const T>> a,
             detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
             Components<T> out, std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::sclerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::sclerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchSclerp{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::sclerp", detail::BatchSclerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
+        detail::SoaOut<T>{out}, n);
 }
 
 /// @brief out[i] = seplerp(a[i], b[i], t[i]) for i < n.
@@ -525,55 +518,35 @@ void sclerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
              DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::seplerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::seplerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchSeplerp{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::seplerp", detail::BatchSeplerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, t,
+        detail::AosOut<T>{out}, n);
 }
 /// @brief out[i] = seplerp(a[i], b[i], t) for i < n.
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
              DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::seplerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::seplerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchSeplerp{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::seplerp", detail::BatchSeplerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
+        detail::AosOut<T>{out}, n);
 }
 /// @brief seplerp on eight component arrays, t per element.
 template <class T>
 void seplerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
              std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::seplerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::seplerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchSeplerp{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::seplerp", detail::BatchSeplerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, t,
+        detail::SoaOut<T>{out}, n);
 }
 /// @brief seplerp on eight component arrays, one t for the batch.
 template <class T>
 void seplerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
              Components<T> out, std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::seplerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::seplerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchSeplerp{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::seplerp", detail::BatchSeplerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
+        detail::SoaOut<T>{out}, n);
 }
 
 /// @brief out[i] = dlb(a[i], b[i], t[i]) for i < n.
@@ -581,55 +554,35 @@ void seplerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, DualQuaternion<T>* out,
          std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::dlb: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::dlb: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanes<T>, true>(detail::BatchDlb{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanes<T>, true>("batch::dlb", detail::BatchDlb{},
+                                                           detail::AosIn<T>{a}, detail::AosIn<T>{b},
+                                                           t, detail::AosOut<T>{out}, n);
 }
 /// @brief out[i] = dlb(a[i], b[i], t) for i < n.
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
          DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::dlb: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::dlb: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanes<T>, false>(detail::BatchDlb{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanes<T>, false>(
+        "batch::dlb", detail::BatchDlb{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
+        detail::AosOut<T>{out}, n);
 }
 /// @brief dlb on eight component arrays, t per element.
 template <class T>
 void dlb(detail::type_identity_t<Components<const T>> a,
          detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
          std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::dlb: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::dlb: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanes<T>, true>(detail::BatchDlb{}, ia, ib, t, io, n);
+    detail::checked_pair_loop<detail::BatchLanes<T>, true>("batch::dlb", detail::BatchDlb{},
+                                                           detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
+                                                           t, detail::SoaOut<T>{out}, n);
 }
 /// @brief dlb on eight component arrays, one t for the batch.
 template <class T>
 void dlb(detail::type_identity_t<Components<const T>> a,
          detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
          Components<T> out, std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::dlb: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::dlb: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanes<T>, false>(detail::BatchDlb{}, ia, ib, &t, io, n);
+    detail::checked_pair_loop<detail::BatchLanes<T>, false>(
+        "batch::dlb", detail::BatchDlb{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
+        detail::SoaOut<T>{out}, n);
 }
 
 /// @brief out[i] = kenlerp(a[i], b[i], t[i], beta) for i < n (one beta for the batch).
@@ -637,59 +590,35 @@ void dlb(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
              detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::kenlerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::kenlerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchKenlerp<T>{beta}, ia, ib, t, io,
-                                                       n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::AosIn<T>{a}, detail::AosIn<T>{b},
+        t, detail::AosOut<T>{out}, n);
 }
 /// @brief out[i] = kenlerp(a[i], b[i], t, beta) for i < n.
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
              detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
-    const auto ia = detail::AosIn<T>{a};
-    const auto ib = detail::AosIn<T>{b};
-    const auto io = detail::AosOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::kenlerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::kenlerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchKenlerp<T>{beta}, ia, ib, &t,
-                                                        io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::AosIn<T>{a}, detail::AosIn<T>{b},
+        &t, detail::AosOut<T>{out}, n);
 }
 /// @brief kenlerp on eight component arrays, t per element.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, const T* t,
              detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null() && t != nullptr),
-                    "batch::kenlerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::kenlerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, true>(detail::BatchKenlerp<T>{beta}, ia, ib, t, io,
-                                                       n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
+        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
+        t, detail::SoaOut<T>{out}, n);
 }
 /// @brief kenlerp on eight component arrays, one t for the batch.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
              detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
-    const auto ia = detail::SoaIn<T>{a};
-    const auto ib = detail::SoaIn<T>{b};
-    const auto io = detail::SoaOut<T>{out};
-    DUALQUAT_ASSERT(n == 0 || (ia.non_null() && ib.non_null() && io.non_null()),
-                    "batch::kenlerp: null pointer");
-    DUALQUAT_ASSERT(detail::all_unit(ia, n) && detail::all_unit(ib, n),
-                    "batch::kenlerp: inputs must be unit; normalize() them");
-    detail::pair_loop<detail::BatchLanesLong<T>, false>(detail::BatchKenlerp<T>{beta}, ia, ib, &t,
-                                                        io, n);
+    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
+        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
+        &t, detail::SoaOut<T>{out}, n);
 }
 
 /// @brief out[i] = normalize(in[i]) for i < n (dual_quaternion.hpp).
