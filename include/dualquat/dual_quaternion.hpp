@@ -252,8 +252,9 @@ template <class T>
     return detail::normalize_nonzero(a);
 }
 
-/// @brief normalize() for data that may be degenerate: std::nullopt when r = 0 or any
-/// component is NaN or infinite, the normalized dual quaternion otherwise.
+/// @brief normalize() for data that may be degenerate: std::nullopt when r = 0, any component
+/// is NaN or infinite, or the result would not pass is_unit() (|d|^2 overflows), the normalized
+/// dual quaternion otherwise.
 template <class T>
 [[nodiscard]] std::optional<DualQuaternion<T>> try_normalize(const DualQuaternion<T>& a) noexcept {
     if (!detail::is_finite(a.real) || !detail::is_finite(a.dual) || a.real == Quaternion<T>{}) {
