@@ -27,7 +27,8 @@
 #include <stdexcept>
 #define DUALQUAT_ASSERT(cond, msg) ((cond) ? static_cast<void>(0) : throw std::logic_error(msg))
 #elif (defined(NDEBUG) || defined(DUALQUAT_DISABLE_ASSERTS)) && !defined(DUALQUAT_ENABLE_ASSERTS)
-#define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0))
+// Neither operand is evaluated; naming both keeps variables used only in checks "used".
+#define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0) + sizeof(msg))
 #else
 #define DUALQUAT_ASSERT(cond, msg) \
     ((cond) ? static_cast<void>(0) \
