@@ -36,6 +36,13 @@ if(_dq_policy_srcs)
   doctest_discover_tests(dualquat_tests_noassert TEST_PREFIX "noassert." PROPERTIES LABELS unit)
 endif()
 
+# ---- the scalar kernels' plain form (DUALQUAT_NO_SIMD; detail/quat_simd.hpp): what compilers
+# without vector extensions, and targets other than x86, run. The accuracy suites again.
+_dq_add_test_executable(dualquat_tests_nosimd
+  test_reference.cpp test_edge_cases.cpp test_robustness.cpp test_quat_simd.cpp)
+target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS DUALQUAT_NO_SIMD)
+doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
+
 # ---- header self-containment: each header under include/ must compile on its own.
 # Built as part of `all`, so a non-self-contained header breaks the build (not a test).
 # GLM adapter headers (glm.hpp, anything with "glm" in its path) get dualquat::glm,

@@ -14,6 +14,7 @@
 
 #include <dualquat/config.hpp>
 #include <dualquat/detail/fast_math.hpp>
+#include <dualquat/detail/quat_simd.hpp>
 #include <dualquat/quaternion.hpp>
 
 namespace dualquat {
@@ -196,23 +197,28 @@ template <class T>
 // square root and two divisions, independent of each other (one division and two products
 // measured 6 % slower in double: a longer chain).
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(
-    const DualQuaternion<T>& a) noexcept {
-    const T n2 = dot(a.real, a.real);
-    if (!squared_norm_in_safe_range(n2)) {
-        return normalize_rescaled(a);
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(qs::Quat<T> r,
+                                                                  qs::Quat<T> d) noexcept {
+    const qs::Scalar<T> n2 = qs::dot(r, r);
+    if (!squared_norm_in_safe_range(qs::value(n2))) {
+        return normalize_rescaled(DualQuaternion<T>{qs::store(r), qs::store(d)});
     }
-    const T inv = T(1) / std::sqrt(n2);
-    const T k = dot(a.real, a.dual) / n2;  // the component of d along r, removed
-    Quaternion<T> d = a.dual - k * a.real;
+    const qs::Scalar<T> inv = qs::splat(T(1)) / qs::sqrt(n2);
+    const qs::Scalar<T> k = qs::dot(r, d) / n2;  // the component of d along r, removed
+    d = d - k * r;
     // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
     // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
     // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to
     // eps^2 |k| |r|. (A branch, taken for such data only: the pass costs 50 % of a DLB.)
-    if (std::fabs(k) > T(64)) {
-        d = d - (dot(a.real, d) / n2) * a.real;
+    if (std::fabs(qs::value(k)) > T(64)) {
+        d = d - (qs::dot(r, d) / n2) * r;
     }
-    return {inv * a.real, inv * d};
+    return {qs::store(inv * r), qs::store(inv * d)};
+}
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(
+    const DualQuaternion<T>& a) noexcept {
+    return normalize_nonzero(qs::load(a.real), qs::load(a.dual));
 }
 
 }  // namespace detail

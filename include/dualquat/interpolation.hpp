@@ -39,6 +39,16 @@ template <class T>
     return dot_ab < T(0) ? T(-1) : T(1);
 }
 
+/// A pose in SIMD registers (detail/quat_simd.hpp).
+template <class T>
+struct PoseRegs {
+    qs::Quat<T> r, d;
+};
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE PoseRegs<T> load(const DualQuaternion<T>& z) noexcept {
+    return {qs::load(z.real), qs::load(z.dual)};
+}
+
 /// The power of the relative motion, applied to A, without forming X = A* B or the product
 /// A X^tau. For unit A and B, with w = r_A . r_B = X.real.w and w_d = r_A . d_B + d_A . r_B =
 /// X.dual.w, the products collapse (r_A r_A* = 1 and r_A d_A* + d_A r_A* = 2 r_A . d_A = 0):
@@ -51,53 +61,41 @@ template <class T>
 /// Q1, Q2 and everything but c, S, g are computed while atan2 and sincos run.
 template <class T>
 struct ScrewStep {
-    Quaternion<T> real, q1, q2;  // the rotation of the result; Q1; Q2 (when asked for)
-    T c, S, g;
+    qs::Quat<T> real, q1, q2;  // the rotation of the result; Q1; Q2 (when asked for)
+    qs::Scalar<T> c, S, g;
 };
 
 template <bool WithDual, class T>
-[[nodiscard]] DUALQUAT_INLINE ScrewStep<T> screw_step(const DualQuaternion<T>& a,
-                                                      const DualQuaternion<T>& b, T t) noexcept {
-    const T w = dot(a.real, b.real);
-    const Quaternion<T> q1 = b.real - w * a.real;
-    const T sg = shortest_path_sign(w);
-    const T wd = WithDual ? dot(a.real, b.dual) + dot(a.dual, b.real) : T(0);
-    const PowerScalars<T> k = power_scalars<WithDual>(norm(q1), std::fabs(w), wd, t);
-    const T S = sg * k.S;
-    ScrewStep<T> step{k.c * a.real + S * q1, q1, {}, k.c, S, k.g};
+[[nodiscard]] DUALQUAT_INLINE ScrewStep<T> screw_step(const PoseRegs<T>& a, const PoseRegs<T>& b,
+                                                      T t) noexcept {
+    const qs::Scalar<T> w = qs::dot(a.r, b.r);
+    const qs::Quat<T> q1 = b.r - w * a.r;
+    const T s = qs::value(qs::sqrt(qs::dot(q1, q1)));
+    const T wd = WithDual ? qs::value(qs::dot2(a.r, b.d, a.d, b.r)) : T(0);
+    const PowerScalars<T> k = power_scalars<WithDual>(s, std::fabs(qs::value(w)), wd, t);
+    const qs::Scalar<T> c = qs::splat(k.c);
+    const qs::Scalar<T> S = qs::splat(shortest_path_sign(qs::value(w)) * k.S);
+    ScrewStep<T> step{c * a.r + S * q1, q1, {}, c, S, qs::splat(k.g)};
     if constexpr (WithDual) {
-        step.q2 = b.dual - w * a.dual + ((t - T(1)) * wd) * a.real;
+        step.q2 = b.d - w * a.d + qs::splat((t - T(1)) * wd) * a.r;
     }
     return step;
 }
 
 /// The dual part of A (sg X)^tau from a screw_step<true>: c d_A + S Q2 - g Q1.
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE Quaternion<T> screw_dual(const DualQuaternion<T>& a,
-                                                       const ScrewStep<T>& step) noexcept {
-    return step.c * a.dual + step.S * step.q2 - step.g * step.q1;
+[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> screw_dual(const PoseRegs<T>& a,
+                                                     const ScrewStep<T>& step) noexcept {
+    return step.c * a.d + step.S * step.q2 - step.g * step.q1;
 }
 
-/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B): with
-/// t = 2 u, u = w v_d - w_d v + v x v_d (MATH.md §1), the factors 2 and 1/2 cancel.
+/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the lanes
+/// x, y, z: 1/2 t is the vector part of d r* (MATH.md §1).
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE Vector3<T> half_chord(const DualQuaternion<T>& a,
-                                                    const DualQuaternion<T>& b, T t) noexcept {
-    const auto half_t = [](const DualQuaternion<T>& z) {
-        const Vector3<T> v = vector_part(z.real);
-        const Vector3<T> vd = vector_part(z.dual);
-        return z.real.w * vd - z.dual.w * v + cross(v, vd);
-    };
-    return (T(1) - t) * half_t(a) + t * half_t(b);
-}
-
-/// (0, h) q for a pure quaternion (0, h): 12 multiplications. With h = t/2 and q = r it is the
-/// dual part 1/2 t r of the pose (r, t).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE Quaternion<T> pure_times(const Vector3<T>& h,
-                                                       const Quaternion<T>& q) noexcept {
-    const Vector3<T> v = q.w * h + cross(h, vector_part(q));
-    return {-dot(h, vector_part(q)), v.x, v.y, v.z};
+[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> half_chord(const PoseRegs<T>& a, const PoseRegs<T>& b,
+                                                     T t) noexcept {
+    return qs::splat(T(1) - t) * qs::half_translation(a.r, a.d) +
+           qs::splat(t) * qs::half_translation(b.r, b.d);
 }
 
 }  // namespace detail
@@ -114,10 +112,9 @@ template <class T>
                         std::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
                     "slerp: the quaternions must be unit; normalize() them");
     // q0 (q0* q1')^t = c q0 + S (q1 - w q0): detail::screw_step with the dual parts left out.
-    const T w = dot(q0, q1);
-    const Quaternion<T> q = q1 - w * q0;
-    const detail::PowerScalars<T> k = detail::power_scalars<false>(norm(q), std::fabs(w), T(0), t);
-    return k.c * q0 + (detail::shortest_path_sign(w) * k.S) * q;
+    const detail::PoseRegs<T> a = {detail::qs::load(q0), {}};
+    const detail::PoseRegs<T> b = {detail::qs::load(q1), {}};
+    return detail::qs::store(detail::screw_step<false>(a, b, t).real);
 }
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
@@ -131,8 +128,12 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                         detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp: inputs must be unit; normalize() them");
-    const detail::ScrewStep<T> step = detail::screw_step<false>(a, b, t);
-    return {step.real, detail::pure_times(detail::half_chord(a, b, t), step.real)};
+    const detail::PoseRegs<T> ra = detail::load(a);
+    const detail::PoseRegs<T> rb = detail::load(b);
+    const detail::ScrewStep<T> step = detail::screw_step<false>(ra, rb, t);
+    // 1/2 t r with the rotation of the result (d = 1/2 t r).
+    return {detail::qs::store(step.real),
+            detail::qs::store(detail::qs::pure_times(detail::half_chord(ra, rb, t), step.real))};
 }
 
 /// @brief DLB, dual-quaternion linear blending (Kavan et al., "Geometric skinning with
@@ -148,8 +149,13 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                     detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb: inputs must be unit; normalize() them");
-    const T tb = detail::shortest_path_sign(dot(a.real, b.real)) * t;
-    return detail::normalize_nonzero((T(1) - t) * a + tb * b);
+    namespace qs = detail::qs;
+    const detail::PoseRegs<T> ra = detail::load(a);
+    const detail::PoseRegs<T> rb = detail::load(b);
+    const qs::Scalar<T> ta = qs::splat(T(1) - t);
+    const qs::Scalar<T> tb =
+        qs::splat(detail::shortest_path_sign(qs::value(qs::dot(ra.r, rb.r))) * t);
+    return detail::normalize_nonzero(ta * ra.r + tb * rb.r, ta * ra.d + tb * rb.d);
 }
 
 /// @brief ScLERP, screw linear interpolation (Kavan et al., "Dual quaternions for rigid
@@ -171,8 +177,9 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                        detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp: inputs must be unit; normalize() them");
-    const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
-    return {step.real, detail::screw_dual(a, step)};
+    const detail::PoseRegs<T> ra = detail::load(a);
+    const detail::ScrewStep<T> step = detail::screw_step<true>(ra, detail::load(b), t);
+    return {detail::qs::store(step.real), detail::qs::store(detail::screw_dual(ra, step))};
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
@@ -190,18 +197,22 @@ template <class T>
                                         detail::type_identity_t<T> t,
                                         detail::type_identity_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
-    const detail::ScrewStep<T> step = detail::screw_step<true>(a, b, t);
+    namespace qs = detail::qs;
+    const detail::PoseRegs<T> ra = detail::load(a);
+    const detail::PoseRegs<T> rb = detail::load(b);
+    const detail::ScrewStep<T> step = detail::screw_step<true>(ra, rb, t);
     // The rotation is shared, so the dual parts blend like the translations:
     // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
-    const Quaternion<T> d_screw = detail::screw_dual(a, step);
-    const Quaternion<T> d_chord = detail::pure_times(detail::half_chord(a, b, t), step.real);
+    const qs::Quat<T> d_screw = detail::screw_dual(ra, step);
+    const qs::Quat<T> d_chord = qs::pure_times(detail::half_chord(ra, rb, t), step.real);
     // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
     // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
     // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
-    // transform (MATH.md §2): remove it. (Written on d_screw alone: projecting the blended sum
-    // made GCC's SLP vectorizer emit 70 % more instructions for constant beta = 2.)
-    const T drift = beta * dot(step.real, d_screw);
-    return {step.real, (T(1) - beta) * d_chord + beta * d_screw - drift * step.real};
+    // transform (MATH.md §2): remove it.
+    const qs::Scalar<T> screw_weight = qs::splat(beta);
+    const qs::Scalar<T> drift = screw_weight * qs::dot(step.real, d_screw);
+    return {qs::store(step.real), qs::store(qs::splat(T(1) - beta) * d_chord +
+                                            screw_weight * d_screw - drift * step.real)};
 }
 
 }  // namespace dualquat
