@@ -475,22 +475,31 @@ void batch_op_shared(Op op, const DQ<T>* a, const DQ<T>* b, T t, T beta, DQ<T>* 
             return dq::batch::kenlerp(a, b, t, beta, out, n);
     }
 }
-/// The same operation through a lane policy chosen by the test (fallback, other widths).
-template <class Lanes, class T>
+/// The same operation through a lane policy chosen by the test (fallback, other widths), and
+/// for the interpolators with a power, through the driver chosen by the test (Staged).
+template <class Lanes, bool Staged = false, class T>
 void lanes_op(Op op, const DQ<T>* a, const DQ<T>* b, const T* t, T beta, DQ<T>* out,
               std::size_t n) {
     const dqd::AosIn<T> ia{a};
     const dqd::AosIn<T> ib{b};
     const dqd::AosOut<T> io{out};
+    // Both drivers of the interpolators with a power (batch.hpp picks one by register width).
+    const auto loop = [&](const auto& batch_op) {
+        if constexpr (Staged && dqd::has_screw_kernel<std::decay_t<decltype(batch_op)>>::value) {
+            dqd::staged_pair_loop<Lanes, true>(batch_op, ia, ib, t, io, n);
+        } else {
+            dqd::pair_loop<Lanes, true>(batch_op, ia, ib, t, io, n);
+        }
+    };
     switch (op) {
         case Op::sclerp:
-            return dqd::pair_loop<Lanes, true>(dqd::BatchSclerp{}, ia, ib, t, io, n);
+            return loop(dqd::BatchSclerp{});
         case Op::seplerp:
-            return dqd::pair_loop<Lanes, true>(dqd::BatchSeplerp{}, ia, ib, t, io, n);
+            return loop(dqd::BatchSeplerp{});
         case Op::dlb:
-            return dqd::pair_loop<Lanes, true>(dqd::BatchDlb{}, ia, ib, t, io, n);
+            return loop(dqd::BatchDlb{});
         case Op::kenlerp:
-            return dqd::pair_loop<Lanes, true>(dqd::BatchKenlerp<T>{beta}, ia, ib, t, io, n);
+            return loop(dqd::BatchKenlerp<T>{beta});
     }
 }
 
@@ -1012,28 +1021,28 @@ TEST_SUITE("batch") {
 
     TEST_CASE_TEMPLATE(
         "the portable fallback (one lane, and four interleaved) and every register width and "
-        "part count agree with the scalar functions",
+        "part count, through both drivers, agree with the scalar functions",
         T, float, double) {
         const Pairs<T> p = hard_pairs<T>(77, 47);
         const std::size_t n = p.a.size();
         for (const Op op : all_ops) {
             const std::string name = op_name(op);
             CAPTURE(name);
-            std::vector<DQ<T>> base(n), fallback(n);
+            std::vector<DQ<T>> base(n);
             batch_op(op, p.a.data(), p.b.data(), p.t.data(), T(2), base.data(), n);
-            lanes_op<dqd::ScalarLanes<T>>(op, p.a.data(), p.b.data(), p.t.data(), T(2),
-                                          fallback.data(), n);
-            std::vector<DQ<T>> fallback_parts(n);
-            lanes_op<dqd::MultiLanes<dqd::ScalarLanes<T>, 4>>(
-                op, p.a.data(), p.b.data(), p.t.data(), T(2), fallback_parts.data(), n);
-            std::vector<std::vector<DQ<T>>> results = {base, fallback, fallback_parts};
-#if DUALQUAT_BATCH_HAS_VECTOR
+            std::vector<std::vector<DQ<T>>> results = {base};
             const auto with = [&](auto lanes) {
                 using Lanes = decltype(lanes);
-                std::vector<DQ<T>> r(n);
+                std::vector<DQ<T>> r(n), staged(n);
                 lanes_op<Lanes>(op, p.a.data(), p.b.data(), p.t.data(), T(2), r.data(), n);
+                lanes_op<Lanes, true>(op, p.a.data(), p.b.data(), p.t.data(), T(2), staged.data(),
+                                      n);
                 results.push_back(r);
+                results.push_back(staged);
             };
+            with(dqd::ScalarLanes<T>{});
+            with(dqd::MultiLanes<dqd::ScalarLanes<T>, 4>{});
+#if DUALQUAT_BATCH_HAS_VECTOR
             with(dqd::VectorLanes<T, 16 / sizeof(T)>{});
             with(dqd::VectorLanes<T, 32 / sizeof(T)>{});
             with(dqd::VectorLanes<T, 64 / sizeof(T)>{});

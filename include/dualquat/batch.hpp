@@ -41,6 +41,7 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
@@ -259,6 +260,7 @@ struct BatchSclerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::sclerp(a, b, t, fixup);
     }
+    [[nodiscard]] SclerpKernel kernel() const noexcept { return {}; }
     template <class T>
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {
@@ -272,6 +274,7 @@ struct BatchSeplerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::seplerp(a, b, t, fixup);
     }
+    [[nodiscard]] SeplerpKernel kernel() const noexcept { return {}; }
     template <class T>
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {
@@ -300,6 +303,7 @@ struct BatchKenlerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::kenlerp(a, b, t, L::broadcast(beta), fixup);
     }
+    [[nodiscard]] KenlerpKernel<T> kernel() const noexcept { return {beta}; }
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {
         return ::dualquat::kenlerp(a, b, t, beta);
@@ -324,6 +328,93 @@ DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, typename
         if (L::lane(fixup, j)) tmp[j] = op.scalar(a.get(i + j), b.get(i + j), t_at(j));
     }
     for (std::size_t j = 0; j < L::size; ++j) out.set(i + j, tmp[j]);
+}
+
+/// Whether Op raises the relative motion to a power (kernel(): interpolation.hpp's
+/// SclerpKernel, SeplerpKernel, KenlerpKernel): then staged_pair_loop.
+template <class Op, class = void>
+struct has_screw_kernel : std::false_type {};
+template <class Op>
+struct has_screw_kernel<Op, std::void_t<decltype(std::declval<const Op&>().kernel())>>
+    : std::true_type {};
+
+/// The interpolators with a power, over blocks of up to ~64 elements in three passes, the stages
+/// of interpolation.hpp: screw_prepare per element (quaternions in registers, quat_simd.hpp);
+/// atan2, sincos and the series (screw_scalars) in L's lanes, over the block's scalars s, w,
+/// w_d, t as contiguous arrays (a remainder padded with identity pairs, t = 0); the kernel's
+/// finish per element. Putting whole poses in lanes instead (pair_loop) keeps 16 components an
+/// element live across the transcendental chain: with two lanes a register GCC spilled most of
+/// them (SSE2, double ScLERP: 266 instructions an element, 247 here). Each element's result depends
+/// on that element only (bit for bit, whatever the length and position); fixup lanes (|t phi|
+/// beyond sincos' reduction, NaN) are the scalar function's.
+template <class L, bool PerElement, class Op, class In, class Out>
+void staged_pair_loop(const Op& op, const In& a, const In& b, const typename L::value_type* t,
+                      const Out& out, std::size_t n) {
+    using T = typename L::value_type;
+    using V = typename L::V;
+    using Kernel = decltype(op.kernel());
+    constexpr bool with_dual = Kernel::with_dual;
+    constexpr std::size_t N = L::size;
+    constexpr std::size_t block = N * ((64 + N - 1) / N);
+    const Kernel kernel = op.kernel();
+    alignas(64) T s[block], w[block], wd[block], tt[block], c[block], S[block], g[block];
+    bool fix[block];  // written only where any_fix[j / N]
+    bool any_fix[block / N];
+    for (std::size_t i0 = 0; i0 < n; i0 += block) {
+        const std::size_t m = n - i0 < block ? n - i0 : block;
+        for (std::size_t j = 0; j < m; ++j) {
+            const ScrewPrep<T> p =
+                screw_prepare<with_dual>(load(a.get(i0 + j)), load(b.get(i0 + j)));
+            s[j] = p.s;
+            w[j] = qs::value(p.w);
+            wd[j] = p.wd;
+            tt[j] = PerElement ? t[i0 + j] : *t;
+        }
+        const std::size_t padded = (m + N - 1) / N * N;
+        for (std::size_t j = m; j < padded; ++j) {  // identity pairs: s = 0, w = 1
+            s[j] = T(0), w[j] = T(1), wd[j] = T(0), tt[j] = T(0);
+        }
+        for (std::size_t j = 0; j < padded; j += N) {
+            const V wj = L::load(bytes_of(w + j));
+            const auto k = BatchMath<L>::template power_scalars<with_dual>(
+                L::load(bytes_of(s + j)), L::abs(wj), L::load(bytes_of(wd + j)),
+                L::load(bytes_of(tt + j)));
+            L::store(bytes_of(c + j), k.c);
+            L::store(bytes_of(S + j), L::negate_where(wj < T(0), k.S));  // shortest path
+            L::store(bytes_of(g + j), k.g);
+            any_fix[j / N] = L::any(k.fixup);
+            if (any_fix[j / N]) {
+                for (std::size_t l = 0; l < N; ++l) fix[j + l] = L::lane(k.fixup, l);
+            }
+        }
+        for (std::size_t j = 0; j < m; ++j) {
+            const std::size_t i = i0 + j;
+            if (any_fix[j / N] && fix[j]) {
+                out.set(i, op.scalar(a.get(i), b.get(i), tt[j]));
+                continue;
+            }
+            const PoseRegs<T> ra = load(a.get(i));
+            const PoseRegs<T> rb = load(b.get(i));
+            const qs::Scalar<T> wj = qs::splat(w[j]);
+            const ScrewPrep<T> p{wj, rb.r - wj * ra.r, s[j], wd[j]};  // as screw_prepare's
+            out.set(i, kernel.finish(ra, rb, p, PowerScalars<T>{c[j], S[j], g[j]}, tt[j]));
+        }
+    }
+}
+
+/// Where staged_pair_loop is the faster (measured, GCC 12, n = 1024): ScLERP and KenLERP with
+/// registers of at most two lanes (SSE2 double: 9 % and 2 % faster on AoS input). With four lanes
+/// or more the poses in lanes win (SSE2 float KenLERP 21 % faster, AVX-512 ScLERP 36 %), and so
+/// they do for SEP (no dual part across the chain). Both layouts take the same path, so that
+/// they give the same bits (SoA, gathered element by element there, is 7 % slower than AoS).
+template <class Op, class T>
+constexpr bool use_staged_pair_loop() noexcept {
+    if constexpr (has_screw_kernel<Op>::value) {
+        return decltype(std::declval<const Op&>().kernel())::with_dual &&
+               BatchRegister<T>::size <= 2;
+    } else {
+        return false;
+    }
 }
 
 /// out[i] = op(a[i], b[i], t[i]) (PerElement) or op(a[i], b[i], *t): whole registers, then the
@@ -378,7 +469,11 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
                     (std::string(name) + ": null pointer").c_str());
     DUALQUAT_ASSERT(all_unit(a, n) && all_unit(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
-    pair_loop<L, PerElement>(op, a, b, t, out, n);
+    if constexpr (use_staged_pair_loop<Op, typename L::value_type>()) {
+        staged_pair_loop<L, PerElement>(op, a, b, t, out, n);
+    } else {
+        pair_loop<L, PerElement>(op, a, b, t, out, n);
+    }
 }
 
 template <class L, class In, class Out>

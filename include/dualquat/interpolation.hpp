@@ -58,7 +58,35 @@ template <class T>
 /// G w_d v), so no branch and no negated copy of B:
 ///   A (sg X)^tau = (c r_A + S Q1) + eps (c d_A + S Q2 - g Q1),
 ///   c = cos(tau phi), S = sg sin(tau phi) / s, g = G(|w|) w_d, phi = atan2(s, |w|).
-/// Q1, Q2 and everything but c, S, g are computed while atan2 and sincos run.
+/// In three stages: screw_prepare (w, Q1, s, w_d), screw_scalars (c, S, g: atan2, sincos and the
+/// series), screw_step (the rest). The scalar functions run them in a row (Q1, Q2 and the rest
+/// are computed while atan2 and sincos run); the batch functions run each stage over a block of
+/// elements, the second one in SIMD lanes (batch.hpp).
+template <class T>
+struct ScrewPrep {
+    qs::Scalar<T> w;
+    qs::Quat<T> q1;
+    T s, wd;  // |Q1|; w_d (0 without the dual part)
+};
+
+template <bool WithDual, class T>
+[[nodiscard]] DUALQUAT_INLINE ScrewPrep<T> screw_prepare(const PoseRegs<T>& a,
+                                                         const PoseRegs<T>& b) noexcept {
+    const qs::Scalar<T> w = qs::dot(a.r, b.r);
+    const qs::Quat<T> q1 = b.r - w * a.r;
+    return {w, q1, qs::value(qs::sqrt(qs::dot(q1, q1))),
+            WithDual ? qs::value(qs::dot2(a.r, b.d, a.d, b.r)) : T(0)};
+}
+
+/// c, S, g of the power, the shortest-path sign folded into S.
+template <bool WithDual, class T>
+[[nodiscard]] DUALQUAT_INLINE PowerScalars<T> screw_scalars(const ScrewPrep<T>& p, T t) noexcept {
+    const T w = qs::value(p.w);
+    PowerScalars<T> k = power_scalars<WithDual>(p.s, std::fabs(w), p.wd, t);
+    k.S = shortest_path_sign(w) * k.S;
+    return k;
+}
+
 template <class T>
 struct ScrewStep {
     qs::Quat<T> real, q1, q2;  // the rotation of the result; Q1; Q2 (when asked for)
@@ -67,17 +95,13 @@ struct ScrewStep {
 
 template <bool WithDual, class T>
 [[nodiscard]] DUALQUAT_INLINE ScrewStep<T> screw_step(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                      T t) noexcept {
-    const qs::Scalar<T> w = qs::dot(a.r, b.r);
-    const qs::Quat<T> q1 = b.r - w * a.r;
-    const T s = qs::value(qs::sqrt(qs::dot(q1, q1)));
-    const T wd = WithDual ? qs::value(qs::dot2(a.r, b.d, a.d, b.r)) : T(0);
-    const PowerScalars<T> k = power_scalars<WithDual>(s, std::fabs(qs::value(w)), wd, t);
+                                                      const ScrewPrep<T>& p,
+                                                      const PowerScalars<T>& k, T t) noexcept {
     const qs::Scalar<T> c = qs::splat(k.c);
-    const qs::Scalar<T> S = qs::splat(shortest_path_sign(qs::value(w)) * k.S);
-    ScrewStep<T> step{c * a.r + S * q1, q1, {}, c, S, qs::splat(k.g)};
+    const qs::Scalar<T> S = qs::splat(k.S);
+    ScrewStep<T> step{c * a.r + S * p.q1, p.q1, {}, c, S, qs::splat(k.g)};
     if constexpr (WithDual) {
-        step.q2 = b.d - w * a.d + qs::splat((t - T(1)) * wd) * a.r;
+        step.q2 = b.d - p.w * a.d + qs::splat((t - T(1)) * p.wd) * a.r;
     }
     return step;
 }
@@ -98,6 +122,72 @@ template <class T>
            qs::splat(t) * qs::half_translation(b.r, b.d);
 }
 
+/// The interpolators that raise the relative motion to a power, as their last stage
+/// (finish: from the prepared values and c, S, g to the result) and whether they need w_d.
+struct SclerpKernel {
+    static constexpr bool with_dual = true;
+    template <class T>
+    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
+                                                           const PoseRegs<T>& b,
+                                                           const ScrewPrep<T>& p,
+                                                           const PowerScalars<T>& k,
+                                                           T t) const noexcept {
+        const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
+        return {qs::store(step.real), qs::store(screw_dual(a, step))};
+    }
+};
+
+struct SeplerpKernel {
+    static constexpr bool with_dual = false;
+    template <class T>
+    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
+                                                           const PoseRegs<T>& b,
+                                                           const ScrewPrep<T>& p,
+                                                           const PowerScalars<T>& k,
+                                                           T t) const noexcept {
+        const ScrewStep<T> step = screw_step<false>(a, b, p, k, t);
+        // 1/2 t r with the rotation of the result (d = 1/2 t r).
+        return {qs::store(step.real), qs::store(qs::pure_times(half_chord(a, b, t), step.real))};
+    }
+};
+
+template <class T>
+struct KenlerpKernel {
+    static constexpr bool with_dual = true;
+    T beta;
+    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
+                                                           const PoseRegs<T>& b,
+                                                           const ScrewPrep<T>& p,
+                                                           const PowerScalars<T>& k,
+                                                           T t) const noexcept {
+        const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
+        // The rotation is shared, so the dual parts blend like the translations:
+        // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
+        const qs::Quat<T> d_screw = screw_dual(a, step);
+        const qs::Quat<T> d_chord = qs::pure_times(half_chord(a, b, t), step.real);
+        // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
+        // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
+        // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
+        // transform (MATH.md §2): remove it.
+        const qs::Scalar<T> screw_weight = qs::splat(beta);
+        const qs::Scalar<T> drift = screw_weight * qs::dot(step.real, d_screw);
+        return {qs::store(step.real), qs::store(qs::splat(T(1) - beta) * d_chord +
+                                                screw_weight * d_screw - drift * step.real)};
+    }
+};
+
+/// The three stages in a row, for one pair.
+template <class Kernel, class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> screw_interpolate(const Kernel& kernel,
+                                                                  const DualQuaternion<T>& a,
+                                                                  const DualQuaternion<T>& b,
+                                                                  T t) noexcept {
+    const PoseRegs<T> ra = load(a);
+    const PoseRegs<T> rb = load(b);
+    const ScrewPrep<T> p = screw_prepare<Kernel::with_dual>(ra, rb);
+    return kernel.finish(ra, rb, p, screw_scalars<Kernel::with_dual>(p, t), t);
+}
+
 }  // namespace detail
 
 /// @brief Spherical linear interpolation of unit quaternions along the shortest arc:
@@ -114,7 +204,9 @@ template <class T>
     // q0 (q0* q1')^t = c q0 + S (q1 - w q0): detail::screw_step with the dual parts left out.
     const detail::PoseRegs<T> a = {detail::qs::load(q0), {}};
     const detail::PoseRegs<T> b = {detail::qs::load(q1), {}};
-    return detail::qs::store(detail::screw_step<false>(a, b, t).real);
+    const detail::ScrewPrep<T> p = detail::screw_prepare<false>(a, b);
+    const detail::PowerScalars<T> k = detail::screw_scalars<false>(p, t);
+    return detail::qs::store(detail::screw_step<false>(a, b, p, k, t).real);
 }
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
@@ -128,12 +220,7 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                         detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp: inputs must be unit; normalize() them");
-    const detail::PoseRegs<T> ra = detail::load(a);
-    const detail::PoseRegs<T> rb = detail::load(b);
-    const detail::ScrewStep<T> step = detail::screw_step<false>(ra, rb, t);
-    // 1/2 t r with the rotation of the result (d = 1/2 t r).
-    return {detail::qs::store(step.real),
-            detail::qs::store(detail::qs::pure_times(detail::half_chord(ra, rb, t), step.real))};
+    return detail::screw_interpolate(detail::SeplerpKernel{}, a, b, t);
 }
 
 /// @brief DLB, dual-quaternion linear blending (Kavan et al., "Geometric skinning with
@@ -177,9 +264,7 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                        detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp: inputs must be unit; normalize() them");
-    const detail::PoseRegs<T> ra = detail::load(a);
-    const detail::ScrewStep<T> step = detail::screw_step<true>(ra, detail::load(b), t);
-    return {detail::qs::store(step.real), detail::qs::store(detail::screw_dual(ra, step))};
+    return detail::screw_interpolate(detail::SclerpKernel{}, a, b, t);
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
@@ -197,22 +282,7 @@ template <class T>
                                         detail::type_identity_t<T> t,
                                         detail::type_identity_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
-    namespace qs = detail::qs;
-    const detail::PoseRegs<T> ra = detail::load(a);
-    const detail::PoseRegs<T> rb = detail::load(b);
-    const detail::ScrewStep<T> step = detail::screw_step<true>(ra, rb, t);
-    // The rotation is shared, so the dual parts blend like the translations:
-    // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
-    const qs::Quat<T> d_screw = detail::screw_dual(ra, step);
-    const qs::Quat<T> d_chord = qs::pure_times(detail::half_chord(ra, rb, t), step.real);
-    // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
-    // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
-    // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
-    // transform (MATH.md §2): remove it.
-    const qs::Scalar<T> screw_weight = qs::splat(beta);
-    const qs::Scalar<T> drift = screw_weight * qs::dot(step.real, d_screw);
-    return {qs::store(step.real), qs::store(qs::splat(T(1) - beta) * d_chord +
-                                            screw_weight * d_screw - drift * step.real)};
+    return detail::screw_interpolate(detail::KenlerpKernel<T>{beta}, a, b, t);
 }
 
 }  // namespace dualquat
