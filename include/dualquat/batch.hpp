@@ -344,9 +344,9 @@ struct has_screw_kernel<Op, std::void_t<decltype(std::declval<const Op&>().kerne
 /// w_d, t as contiguous arrays (a remainder padded with identity pairs, t = 0); the kernel's
 /// finish per element. Putting whole poses in lanes instead (pair_loop) keeps 16 components an
 /// element live across the transcendental chain: with two lanes a register GCC spilled most of
-/// them (SSE2, double ScLERP: 266 instructions an element, 247 here). Each element's result depends
-/// on that element only (bit for bit, whatever the length and position); fixup lanes (|t phi|
-/// beyond sincos' reduction, NaN) are the scalar function's.
+/// them (a third of the instructions of SSE2 double ScLERP were stack accesses). Each element's
+/// result depends on that element only (bit for bit, whatever the length and position); fixup
+/// lanes (|t phi| beyond sincos' reduction, NaN) are the scalar function's.
 template <class L, bool PerElement, class Op, class In, class Out>
 void staged_pair_loop(const Op& op, const In& a, const In& b, const typename L::value_type* t,
                       const Out& out, std::size_t n) {
@@ -402,16 +402,15 @@ void staged_pair_loop(const Op& op, const In& a, const In& b, const typename L::
     }
 }
 
-/// Where staged_pair_loop is the faster (measured, GCC 12, n = 1024): ScLERP and KenLERP with
-/// registers of at most two lanes (SSE2 double: 9 % and 2 % faster on AoS input). With four lanes
-/// or more the poses in lanes win (SSE2 float KenLERP 21 % faster, AVX-512 ScLERP 36 %), and so
-/// they do for SEP (no dual part across the chain). Both layouts take the same path, so that
-/// they give the same bits (SoA, gathered element by element there, is 7 % slower than AoS).
+/// Where staged_pair_loop is the faster (measured, GCC 12, n = 1024, ns an element): with
+/// registers of at most two lanes (SSE2 double: ScLERP 16.3 -> 14.1, SEP 18.3 -> 17.6, KenLERP
+/// 24.1 -> 22.9). With four lanes or more the poses in lanes win (SSE2 float: SEP 8.9 against
+/// 10.8, KenLERP 12.1 against 14.3; AVX-512 ScLERP 3.9 against 5.3). Both layouts take the same
+/// path, so that they give the same bits (SoA, gathered element by element, is slower there).
 template <class Op, class T>
 constexpr bool use_staged_pair_loop() noexcept {
     if constexpr (has_screw_kernel<Op>::value) {
-        return decltype(std::declval<const Op&>().kernel())::with_dual &&
-               BatchRegister<T>::size <= 2;
+        return BatchRegister<T>::size <= 2;
     } else {
         return false;
     }
@@ -470,7 +469,11 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     DUALQUAT_ASSERT(all_unit(a, n) && all_unit(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
     if constexpr (use_staged_pair_loop<Op, typename L::value_type>()) {
-        staged_pair_loop<L, PerElement>(op, a, b, t, out, n);
+        // The lane stage has four inputs an element live, not sixteen: eight registers
+        // interleaved (measured, SSE2 double ScLERP: 18.2, 16.8, 16.1, 14.2, 13.9 ns an element
+        // with 1, 2, 3, 6, 8).
+        staged_pair_loop<MultiLanes<BatchRegister<typename L::value_type>, 8>, PerElement>(
+            op, a, b, t, out, n);
     } else {
         pair_loop<L, PerElement>(op, a, b, t, out, n);
     }
