@@ -397,7 +397,8 @@ void staged_pair_loop(const Op& op, const In& a, const In& b, const typename L::
             const PoseRegs<T> rb = load(b.get(i));
             const qs::Scalar<T> wj = qs::splat(w[j]);
             const ScrewPrep<T> p{wj, rb.r - wj * ra.r, s[j], wd[j]};  // as screw_prepare's
-            out.set(i, kernel.finish(ra, rb, p, PowerScalars<T>{c[j], S[j], g[j]}, tt[j]));
+            out.set(i, kernel.finish(ra, rb, p, PowerScalars<T>{c[j], S[j], g[j]}, tt[j],
+                                     kernel.early(ra, rb, tt[j])));
         }
     }
 }

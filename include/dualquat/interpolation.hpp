@@ -78,6 +78,15 @@ template <bool WithDual, class T>
             WithDual ? qs::value(qs::dot2(a.r, b.d, a.d, b.r)) : T(0)};
 }
 
+/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the lanes
+/// x, y, z: 1/2 t is the vector part of d r* (MATH.md §1).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> half_chord(const PoseRegs<T>& a, const PoseRegs<T>& b,
+                                                     T t) noexcept {
+    return qs::splat(T(1) - t) * qs::half_translation(a.r, a.d) +
+           qs::splat(t) * qs::half_translation(b.r, b.d);
+}
+
 /// c, S, g of the power, the shortest-path sign folded into S.
 template <bool WithDual, class T>
 [[nodiscard]] DUALQUAT_INLINE PowerScalars<T> screw_scalars(const ScrewPrep<T>& p, T t) noexcept {
@@ -113,25 +122,25 @@ template <class T>
     return step.c * a.d + step.S * step.q2 - step.g * step.q1;
 }
 
-/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the lanes
-/// x, y, z: 1/2 t is the vector part of d r* (MATH.md §1).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> half_chord(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                     T t) noexcept {
-    return qs::splat(T(1) - t) * qs::half_translation(a.r, a.d) +
-           qs::splat(t) * qs::half_translation(b.r, b.d);
-}
-
 /// The interpolators that raise the relative motion to a power, as their last stage
-/// (finish: from the prepared values and c, S, g to the result) and whether they need w_d.
+/// (finish: from the prepared values and c, S, g to the result), whether they need w_d, and what
+/// else they form from the inputs alone (early: SEP's chord), before the transcendental stage:
+/// x86 GCC does not reorder before register allocation, and the chord's one quaternion live
+/// across the chain instead of both dual parts made SEP 14 % (float) and 16 % (double) faster.
+struct NoEarly {};
 struct SclerpKernel {
     static constexpr bool with_dual = true;
+    template <class T>
+    [[nodiscard]] DUALQUAT_INLINE NoEarly early(const PoseRegs<T>&, const PoseRegs<T>&,
+                                                T) const noexcept {
+        return {};
+    }
     template <class T>
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
                                                            const PoseRegs<T>& b,
                                                            const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k,
-                                                           T t) const noexcept {
+                                                           const PowerScalars<T>& k, T t,
+                                                           NoEarly) const noexcept {
         const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
         return {qs::store(step.real), qs::store(screw_dual(a, step))};
     }
@@ -140,14 +149,19 @@ struct SclerpKernel {
 struct SeplerpKernel {
     static constexpr bool with_dual = false;
     template <class T>
+    [[nodiscard]] DUALQUAT_INLINE qs::Quat<T> early(const PoseRegs<T>& a, const PoseRegs<T>& b,
+                                                    T t) const noexcept {
+        return half_chord(a, b, t);
+    }
+    template <class T>
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
                                                            const PoseRegs<T>& b,
                                                            const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k,
-                                                           T t) const noexcept {
+                                                           const PowerScalars<T>& k, T t,
+                                                           const qs::Quat<T>& h) const noexcept {
         const ScrewStep<T> step = screw_step<false>(a, b, p, k, t);
         // 1/2 t r with the rotation of the result (d = 1/2 t r).
-        return {qs::store(step.real), qs::store(qs::pure_times(half_chord(a, b, t), step.real))};
+        return {qs::store(step.real), qs::store(qs::pure_times(h, step.real))};
     }
 };
 
@@ -155,16 +169,20 @@ template <class T>
 struct KenlerpKernel {
     static constexpr bool with_dual = true;
     T beta;
+    [[nodiscard]] DUALQUAT_INLINE qs::Quat<T> early(const PoseRegs<T>& a, const PoseRegs<T>& b,
+                                                    T t) const noexcept {
+        return half_chord(a, b, t);
+    }
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
                                                            const PoseRegs<T>& b,
                                                            const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k,
-                                                           T t) const noexcept {
+                                                           const PowerScalars<T>& k, T t,
+                                                           const qs::Quat<T>& h) const noexcept {
         const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
         // The rotation is shared, so the dual parts blend like the translations:
         // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
         const qs::Quat<T> d_screw = screw_dual(a, step);
-        const qs::Quat<T> d_chord = qs::pure_times(half_chord(a, b, t), step.real);
+        const qs::Quat<T> d_chord = qs::pure_times(h, step.real);
         // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
         // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
         // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
@@ -185,7 +203,8 @@ template <class Kernel, class T>
     const PoseRegs<T> ra = load(a);
     const PoseRegs<T> rb = load(b);
     const ScrewPrep<T> p = screw_prepare<Kernel::with_dual>(ra, rb);
-    return kernel.finish(ra, rb, p, screw_scalars<Kernel::with_dual>(p, t), t);
+    const auto e = kernel.early(ra, rb, t);
+    return kernel.finish(ra, rb, p, screw_scalars<Kernel::with_dual>(p, t), t, e);
 }
 
 }  // namespace detail
