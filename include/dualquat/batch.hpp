@@ -469,12 +469,19 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
                     (std::string(name) + ": null pointer").c_str());
     DUALQUAT_ASSERT(all_unit(a, n) && all_unit(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
-    if constexpr (use_staged_pair_loop<Op, typename L::value_type>()) {
+    using T = typename L::value_type;
+    if constexpr (std::is_same_v<Op, BatchDlb> && BatchRegister<T>::size <= 2) {
+        // DLB with two lanes a register: the scalar kernel, its quaternions in registers
+        // (quat_simd.hpp), is the faster (SSE2 double, n = 1024: 6.7 ns an element, 7.6 in
+        // lanes, where the transposition costs what the two lanes save).
+        for (std::size_t i = 0; i < n; ++i) {
+            out.set(i, dlb_kernel(a.get(i), b.get(i), PerElement ? t[i] : *t));
+        }
+    } else if constexpr (use_staged_pair_loop<Op, T>()) {
         // The lane stage has four inputs an element live, not sixteen: eight registers
         // interleaved (measured, SSE2 double ScLERP: 18.2, 16.8, 16.1, 14.2, 13.9 ns an element
         // with 1, 2, 3, 6, 8).
-        staged_pair_loop<MultiLanes<BatchRegister<typename L::value_type>, 8>, PerElement>(
-            op, a, b, t, out, n);
+        staged_pair_loop<MultiLanes<BatchRegister<T>, 8>, PerElement>(op, a, b, t, out, n);
     } else {
         pair_loop<L, PerElement>(op, a, b, t, out, n);
     }

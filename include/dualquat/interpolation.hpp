@@ -194,6 +194,18 @@ struct KenlerpKernel {
     }
 };
 
+/// dlb() without its precondition check.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> dlb_kernel(const DualQuaternion<T>& a,
+                                                           const DualQuaternion<T>& b,
+                                                           T t) noexcept {
+    const PoseRegs<T> ra = load(a);
+    const PoseRegs<T> rb = load(b);
+    const qs::Scalar<T> ta = qs::splat(T(1) - t);
+    const qs::Scalar<T> tb = qs::splat(shortest_path_sign(qs::value(qs::dot(ra.r, rb.r))) * t);
+    return normalize_nonzero(ta * ra.r + tb * rb.r, ta * ra.d + tb * rb.d);
+}
+
 /// The three stages in a row, for one pair.
 template <class Kernel, class T>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> screw_interpolate(const Kernel& kernel,
@@ -255,13 +267,7 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                     detail::type_identity_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb: inputs must be unit; normalize() them");
-    namespace qs = detail::qs;
-    const detail::PoseRegs<T> ra = detail::load(a);
-    const detail::PoseRegs<T> rb = detail::load(b);
-    const qs::Scalar<T> ta = qs::splat(T(1) - t);
-    const qs::Scalar<T> tb =
-        qs::splat(detail::shortest_path_sign(qs::value(qs::dot(ra.r, rb.r))) * t);
-    return detail::normalize_nonzero(ta * ra.r + tb * rb.r, ta * ra.d + tb * rb.d);
+    return detail::dlb_kernel(a, b, t);
 }
 
 /// @brief ScLERP, screw linear interpolation (Kavan et al., "Dual quaternions for rigid
