@@ -44,6 +44,14 @@ real magnitude(const dq::Quaternion<T>& q) {
 
 }  // namespace
 
+// The product runs in registers, and is still usable in constant expressions:
+// (i + eps k/2)(j - eps/2) = k - eps i.
+constexpr dq::DualQuaternion<double> constexpr_product =
+    dq::DualQuaternion<double>{{0, 1, 0, 0}, {0, 0, 0, 0.5}} *
+    dq::DualQuaternion<double>{{0, 0, 1, 0}, {-0.5, 0, 0, 0}};
+static_assert(constexpr_product.real.z == 1 && constexpr_product.dual.x == -1,
+              "the dual-quaternion product is constexpr");
+
 TEST_SUITE("quaternion registers") {
     TEST_CASE_TEMPLATE(
         "load and store round-trip every bit and permute, lane and flip move lanes "
@@ -120,8 +128,8 @@ TEST_SUITE("quaternion registers") {
     }
 
     TEST_CASE_TEMPLATE(
-        "pure_times is the Hamilton product (0, h) q and half_translation is half "
-        "the translation of a pose",
+        "pure_times and product are the Hamilton product and half_translation is half the "
+        "translation of a pose",
         T, float, double) {
         Rng rng(7102);
         real worst_product = 0, worst_translation = 0;
@@ -135,6 +143,11 @@ TEST_SUITE("quaternion registers") {
             const dq::Quaternion<T> got = qs::store(qs::pure_times(qs::load(h), qs::load(q)));
             const real scale = eps * ref::norm(ref::vec(rh)) * magnitude(q);
             worst_product = std::fmax(worst_product, quaternion_error(got, want, scale));
+            // product: all four lanes of p.
+            const ref::Quat full = ref::of(h) * ref::of(q);
+            const dq::Quaternion<T> got_full = qs::store(qs::product(qs::load(h), qs::load(q)));
+            worst_product = std::fmax(
+                worst_product, quaternion_error(got_full, full, eps * magnitude(h) * magnitude(q)));
 
             // half_translation: lanes x, y, z are t / 2 = vec(d r*), lane w is r . d.
             const dq::DualQuaternion<T> z =
@@ -153,7 +166,7 @@ TEST_SUITE("quaternion registers") {
         CHECK(g.w == T(0));  // the NaN in lane w of h is not read
         CHECK(g.x == T(1));
         CHECK(g.z == T(3));
-        MESSAGE("pure_times worst "
+        MESSAGE("pure_times/product worst "
                 << static_cast<double>(worst_product) << " eps |h||q|, half_translation worst "
                 << static_cast<double>(worst_translation) << " eps max(1,|t|/2)");
         CHECK(worst_product <= real(4));

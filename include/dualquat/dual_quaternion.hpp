@@ -84,6 +84,17 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
                                                     const DualQuaternion<T>& b) noexcept {
+#if DUALQUAT_QUAT_SIMD
+    // In registers at run time (float: 73 instructions against 161 in lanes of one; still
+    // constexpr: the builtin exists wherever the SIMD form is compiled).
+    if (!__builtin_is_constant_evaluated()) {
+        namespace qs = detail::qs;
+        const qs::Quat<T> ar = qs::load(a.real);
+        const qs::Quat<T> br = qs::load(b.real);
+        return {qs::store(qs::product(ar, br)),
+                qs::store(qs::product(ar, qs::load(b.dual)) + qs::product(qs::load(a.dual), br))};
+    }
+#endif
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
 

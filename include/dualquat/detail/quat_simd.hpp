@@ -272,6 +272,12 @@ template <class T>
            lane<3>(h) * flip<3>(permute<3, 2, 1, 0>(q));
 }
 
+/// The Hamilton product p q (the four terms above).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Quat<T> product(const Quat<T>& p, const Quat<T>& q) noexcept {
+    return lane<0>(p) * q + pure_times(p, q);
+}
+
 /// Half the translation of (r, d) in the lanes x, y, z: the vector part of d r*,
 /// w v_d - w_d v + v x v_d (MATH.md §1). Lane w holds r . d, the unit defect.
 template <class T>
