@@ -260,7 +260,7 @@ struct BatchSclerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::sclerp(a, b, t, fixup);
     }
-    [[nodiscard]] SclerpKernel kernel() const noexcept { return {}; }
+    [[nodiscard]] static SclerpKernel kernel() noexcept { return {}; }
     template <class T>
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {
@@ -274,7 +274,7 @@ struct BatchSeplerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::seplerp(a, b, t, fixup);
     }
-    [[nodiscard]] SeplerpKernel kernel() const noexcept { return {}; }
+    [[nodiscard]] static SeplerpKernel kernel() noexcept { return {}; }
     template <class T>
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {

@@ -5,7 +5,8 @@
 /// @brief The batch kernels, written once for any lane policy of batch_simd.hpp. Internal.
 ///
 /// Each is the scalar kernel of interpolation.hpp / series.hpp / fast_math.hpp with the same
-/// formulas, constants and evaluation order, and with every branch made lane-wise:
+/// formulas and constants (a dot product sums its terms in order here, pairwise in the scalar
+/// kernels' registers: results agree to an ulp, not bit for bit), every branch made lane-wise:
 /// - the small-angle series of S and G (power_scalars): the closed forms always, the series
 ///   computed and selected where a lane is below its threshold (skipped when no lane is);
 /// - the shortest-path sign (w < 0) on S and on DLB's weight: a sign-bit flip;

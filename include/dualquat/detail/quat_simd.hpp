@@ -15,6 +15,7 @@
 /// the additions inside a dot product differs (the tests run both).
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include <dualquat/detail/fast_math.hpp>
@@ -44,7 +45,7 @@ using V = typename Reg<T>::V;
 template <class T>
 constexpr int lanes = static_cast<int>(16 / sizeof(T));  // 4 (float) or 2 (double)
 template <class T>
-constexpr int regs = 4 / lanes<T>;  // registers per quaternion: 1 or 2
+constexpr std::size_t regs = static_cast<std::size_t>(4 / lanes<T>);  // per quaternion: 1 or 2
 
 /// A scalar in every lane.
 template <class T>
@@ -72,31 +73,31 @@ template <class T>
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quat<T> load(const Quaternion<T>& q) noexcept {
     // Register by register: one memcpy of both made GCC copy the pose through the stack.
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&q);
-    Quat<T> r;
-    for (int i = 0; i < regs<T>; ++i) std::memcpy(&r.p[i], bytes + 16 * i, 16);
+    const auto* bytes = static_cast<const unsigned char*>(static_cast<const void*>(&q));
+    Quat<T> r{};
+    for (std::size_t i = 0; i < regs<T>; ++i) std::memcpy(&r.p[i], bytes + 16 * i, 16);
     return r;
 }
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quaternion<T> store(const Quat<T>& q) noexcept {
-    Quaternion<T> r;
-    unsigned char* bytes = reinterpret_cast<unsigned char*>(&r);
-    for (int i = 0; i < regs<T>; ++i) std::memcpy(bytes + 16 * i, &q.p[i], 16);
+    Quaternion<T> r{};
+    auto* bytes = static_cast<unsigned char*>(static_cast<void*>(&r));
+    for (std::size_t i = 0; i < regs<T>; ++i) std::memcpy(bytes + 16 * i, &q.p[i], 16);
     return r;
 }
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quat<T> operator+(Quat<T> a, const Quat<T>& b) noexcept {
-    for (int i = 0; i < regs<T>; ++i) a.p[i] += b.p[i];
+    for (std::size_t i = 0; i < regs<T>; ++i) a.p[i] += b.p[i];
     return a;
 }
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quat<T> operator-(Quat<T> a, const Quat<T>& b) noexcept {
-    for (int i = 0; i < regs<T>; ++i) a.p[i] -= b.p[i];
+    for (std::size_t i = 0; i < regs<T>; ++i) a.p[i] -= b.p[i];
     return a;
 }
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quat<T> operator*(Scalar<T> s, Quat<T> a) noexcept {
-    for (int i = 0; i < regs<T>; ++i) a.p[i] *= s.v;
+    for (std::size_t i = 0; i < regs<T>; ++i) a.p[i] *= s.v;
     return a;
 }
 /// Lane j of the result is lane I_j of q (a compile-time permutation of w, x, y, z).
@@ -135,7 +136,7 @@ template <int M, class T>
 /// The lane-wise product.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Quat<T> mul(Quat<T> a, const Quat<T>& b) noexcept {
-    for (int i = 0; i < regs<T>; ++i) a.p[i] *= b.p[i];
+    for (std::size_t i = 0; i < regs<T>; ++i) a.p[i] *= b.p[i];
     return a;
 }
 /// (m_w + m_y) + (m_x + m_z) in every lane.
