@@ -303,7 +303,7 @@ struct BatchKenlerp {
                                              typename L::M& fixup) const {
         return BatchMath<L>::kenlerp(a, b, t, L::broadcast(beta), fixup);
     }
-    [[nodiscard]] KenlerpKernel<T> kernel() const noexcept { return {beta}; }
+    [[nodiscard]] KenlerpKernel<T> kernel() const noexcept { return {{}, beta}; }
     [[nodiscard]] DualQuaternion<T> scalar(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                            T t) const {
         return ::dualquat::kenlerp(a, b, t, beta);

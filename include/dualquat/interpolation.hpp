@@ -146,13 +146,17 @@ struct SclerpKernel {
     }
 };
 
-struct SeplerpKernel {
-    static constexpr bool with_dual = false;
+/// early() of the kernels that blend the chord: half_chord.
+struct ChordEarly {
     template <class T>
     [[nodiscard]] DUALQUAT_INLINE qs::Quat<T> early(const PoseRegs<T>& a, const PoseRegs<T>& b,
                                                     T t) const noexcept {
         return half_chord(a, b, t);
     }
+};
+
+struct SeplerpKernel : ChordEarly {
+    static constexpr bool with_dual = false;
     template <class T>
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
                                                            const PoseRegs<T>& b,
@@ -166,13 +170,9 @@ struct SeplerpKernel {
 };
 
 template <class T>
-struct KenlerpKernel {
+struct KenlerpKernel : ChordEarly {
     static constexpr bool with_dual = true;
     T beta;
-    [[nodiscard]] DUALQUAT_INLINE qs::Quat<T> early(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                    T t) const noexcept {
-        return half_chord(a, b, t);
-    }
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
                                                            const PoseRegs<T>& b,
                                                            const ScrewPrep<T>& p,
@@ -307,7 +307,7 @@ template <class T>
                                         detail::type_identity_t<T> t,
                                         detail::type_identity_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
-    return detail::screw_interpolate(detail::KenlerpKernel<T>{beta}, a, b, t);
+    return detail::screw_interpolate(detail::KenlerpKernel<T>{{}, beta}, a, b, t);
 }
 
 }  // namespace dualquat

@@ -41,9 +41,7 @@
 
 #include <dualquat/detail/fast_math.hpp>
 
-#if !defined(DUALQUAT_BATCH_SCALAR) && defined(__SSE2__) && \
-    ((defined(__clang__) && __clang_major__ >= 14) ||       \
-     (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
+#if !defined(DUALQUAT_BATCH_SCALAR) && DUALQUAT_HAS_X86_VECTOR_EXTENSIONS
 #define DUALQUAT_BATCH_HAS_VECTOR 1
 #include <immintrin.h>
 #else

@@ -39,6 +39,15 @@ namespace dualquat::detail {
 #define DUALQUAT_NOINLINE
 #endif
 
+// GCC/Clang vector extensions on x86 with SSE2 or more, as the SIMD code uses them
+// (__builtin_shufflevector on vector_size types: GCC >= 12, Clang >= 14; <immintrin.h>).
+#if defined(__SSE2__) && ((defined(__clang__) && __clang_major__ >= 14) || \
+                          (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
+#define DUALQUAT_HAS_X86_VECTOR_EXTENSIONS 1
+#else
+#define DUALQUAT_HAS_X86_VECTOR_EXTENSIONS 0
+#endif
+
 template <class T>
 struct FastMath;
 

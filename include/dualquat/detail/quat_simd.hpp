@@ -22,9 +22,7 @@
 #include <dualquat/quaternion.hpp>
 #include <dualquat/vector3.hpp>
 
-#if !defined(DUALQUAT_NO_SIMD) && defined(__SSE2__) && \
-    ((defined(__clang__) && __clang_major__ >= 14) ||  \
-     (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
+#if !defined(DUALQUAT_NO_SIMD) && DUALQUAT_HAS_X86_VECTOR_EXTENSIONS
 #define DUALQUAT_QUAT_SIMD 1
 #include <immintrin.h>
 #else
