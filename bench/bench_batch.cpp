@@ -12,13 +12,8 @@
 
 #include "bench_common.hpp"
 
+namespace dqbench {
 namespace {
-
-namespace dq = dualquat;
-using dqbench::DQ;
-using dqbench::inputs;
-using dqbench::pair_count;
-using dqbench::Row;
 
 void items(benchmark::State& state, std::size_t per_iteration) {
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -298,3 +293,4 @@ const dqbench::Registrar rows{[] {
 }};
 
 }  // namespace
+}  // namespace dqbench

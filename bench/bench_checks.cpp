@@ -12,12 +12,8 @@
 #include "bench_baselines.hpp"
 #include "bench_common.hpp"
 
+namespace dqbench {
 namespace {
-
-using dqbench::DQ;
-using dqbench::inputs;
-namespace dq = dualquat;
-namespace textbook = dqbench::textbook;
 
 // ---- not timed: do the kernels and the baselines compute the same thing? -----------------------
 
@@ -175,3 +171,4 @@ const dqbench::Registrar kernel_checks{[] {
 }};
 
 }  // namespace
+}  // namespace dqbench

@@ -6,13 +6,8 @@
 #include "bench_baselines.hpp"
 #include "bench_common.hpp"
 
+namespace dqbench {
 namespace {
-
-namespace dq = dualquat;
-namespace textbook = dqbench::textbook;
-using dqbench::for_each_pair;
-using dqbench::inputs;
-using dqbench::Row;
 
 template <class T>
 void BM_baseline_textbook_sclerp(benchmark::State& state) {
@@ -31,3 +26,4 @@ const dqbench::Registrar rows{[] {
 }};
 
 }  // namespace
+}  // namespace dqbench

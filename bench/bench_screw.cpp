@@ -4,13 +4,8 @@
 #include "bench_baselines.hpp"
 #include "bench_common.hpp"
 
+namespace dqbench {
 namespace {
-
-namespace dq = dualquat;
-namespace textbook = dqbench::textbook;
-using dqbench::for_each_pair;
-using dqbench::inputs;
-using dqbench::Row;
 
 template <class T>
 void BM_to_screw(benchmark::State& state) {
@@ -33,3 +28,4 @@ const dqbench::Registrar rows{[] {
 }};
 
 }  // namespace
+}  // namespace dqbench

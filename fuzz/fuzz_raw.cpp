@@ -91,38 +91,9 @@ void print_inputs(const Inputs<T>& x) {
         }                                                      \
     } while (false)
 
-template <class T>
-bool has_nan(T x) {
-    return std::isnan(x);
-}
-template <class T>
-bool has_nan(const dq::Vector3<T>& v) {
-    return any_nan(v);
-}
-template <class T>
-bool has_nan(const dq::Quaternion<T>& q) {
-    return any_nan(q);
-}
-template <class T>
-bool has_nan(const dq::DualQuaternion<T>& z) {
-    return any_nan(z);
-}
-template <class T>
-bool has_nan(const dq::ScrewParameters<T>& s) {
-    return any_nan(s);
-}
-template <class T>
-bool has_nan(const dq::DualNumber<T>& n) {
-    return std::isnan(n.real) || std::isnan(n.dual);
-}
-template <class T, std::size_t N>
-bool has_nan(const std::array<T, N>& a) {
-    return any_nan(a);
-}
-
 template <class... X>
 bool any_has_nan(const X&... x) {
-    return (has_nan(x) || ...);
+    return (any_nan(x) || ...);
 }
 
 /// NaN in (any of `inputs`) must give NaN out, else the input policy is violated.
@@ -130,7 +101,7 @@ bool any_has_nan(const X&... x) {
     do {                                                                              \
         const auto dq_fuzz_r = (result);                                              \
         sink(dq_fuzz_r);                                                              \
-        if (any_has_nan(__VA_ARGS__) && !has_nan(dq_fuzz_r)) {                        \
+        if (any_has_nan(__VA_ARGS__) && !any_nan(dq_fuzz_r)) {                        \
             print_inputs(x);                                                          \
             fail("NaN in, no NaN out: " what, precision_name<T>(), real(0), real(0)); \
         }                                                                             \

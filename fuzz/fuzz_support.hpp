@@ -170,6 +170,14 @@ template <class T>
 std::array<T, 8> components(const dq::DualQuaternion<T>& z) {
     return {z.real.w, z.real.x, z.real.y, z.real.z, z.dual.w, z.dual.x, z.dual.y, z.dual.z};
 }
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+bool any_nan(T x) {
+    return std::isnan(x);
+}
+template <class T>
+bool any_nan(const dq::DualNumber<T>& n) {
+    return std::isnan(n.real) || std::isnan(n.dual);
+}
 template <class T, std::size_t N>
 bool any_nan(const std::array<T, N>& a) {
     for (const T x : a) {

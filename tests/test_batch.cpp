@@ -14,12 +14,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
 #include <new>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -30,6 +28,7 @@
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
 
+#include "support/reference_cases.hpp"
 #include "support/test_support.hpp"
 
 // The test of every register width instantiates registers wider than an SSE2 build's; GCC notes
@@ -156,58 +155,11 @@ bool same_bits(const Vec<T>& a, const Vec<T>& b) {
 
 // ------------------------------------------------------------------ the reference cases
 
-struct RefCase {
-    std::size_t lineno = 0;
-    std::string op, prec, cat;
-    std::vector<std::string> in;
-    std::vector<real> out;
-};
+using RefCase = dualquat_test::reference::Case;
+using dualquat_test::reference::parse_exact;
+/// Every reference case; the batch tests pick their operations.
+const std::vector<RefCase>& ref_cases() { return dualquat_test::reference::data().cases; }
 
-/// The cases of the operations tested here (format: tests/reference/README.md).
-const std::vector<RefCase>& ref_cases() {
-    static const std::vector<RefCase> cases = [] {
-        std::vector<RefCase> r;
-        const std::string path = std::string(DUALQUAT_REFERENCE_DIR) + "/cases.txt";
-        std::ifstream f(path);
-        std::string line;
-        std::size_t n = 0;
-        while (std::getline(f, line)) {
-            ++n;
-            if (line.empty() || line[0] == '#') continue;
-            std::istringstream ss(line);
-            RefCase c;
-            c.lineno = n;
-            ss >> c.op >> c.prec >> c.cat;
-            if (c.op != "sclerp" && c.op != "seplerp" && c.op != "dlb" && c.op != "kenlerp" &&
-                c.op != "normalize" && c.op != "transform_point") {
-                continue;
-            }
-            std::string tok;
-            bool expected = false;
-            while (ss >> tok) {
-                if (tok == ":") {
-                    expected = true;
-                } else if (expected) {
-                    c.out.push_back(std::strtold(tok.c_str(), nullptr));
-                } else {
-                    c.in.push_back(tok);
-                }
-            }
-            r.push_back(std::move(c));
-        }
-        return r;
-    }();
-    return cases;
-}
-
-template <class T>
-T parse_exact(const std::string& s) {
-    if constexpr (std::is_same_v<T, float>) {
-        return std::strtof(s.c_str(), nullptr);  // not strtod + cast: no double rounding
-    } else {
-        return std::strtod(s.c_str(), nullptr);
-    }
-}
 template <class T>
 DQ<T> dq_at(const RefCase& c, std::size_t o) {
     const auto p = [&](std::size_t k) { return parse_exact<T>(c.in.at(o + k)); };
@@ -447,23 +399,9 @@ DQ<T> scalar_op(Op op, const DQ<T>& a, const DQ<T>& b, T t, T beta) {
     }
     return {};
 }
-template <class T>
-void batch_op(Op op, const DQ<T>* a, const DQ<T>* b, const T* t, T beta, DQ<T>* out,
-              std::size_t n) {
-    switch (op) {
-        case Op::sclerp:
-            return dq::batch::sclerp(a, b, t, out, n);
-        case Op::seplerp:
-            return dq::batch::seplerp(a, b, t, out, n);
-        case Op::dlb:
-            return dq::batch::dlb(a, b, t, out, n);
-        case Op::kenlerp:
-            return dq::batch::kenlerp(a, b, t, beta, out, n);
-    }
-}
-template <class T>
-void batch_op_shared(Op op, const DQ<T>* a, const DQ<T>* b, T t, T beta, DQ<T>* out,
-                     std::size_t n) {
+/// The public batch function for op; `t` a pointer (t per element) or a value (one t).
+template <class T, class TArg>
+void batch_op(Op op, const DQ<T>* a, const DQ<T>* b, TArg t, T beta, DQ<T>* out, std::size_t n) {
     switch (op) {
         case Op::sclerp:
             return dq::batch::sclerp(a, b, t, out, n);
@@ -530,7 +468,8 @@ TEST_SUITE("batch") {
         "batch interpolators match the 80-digit reference and the scalar functions on every "
         "category, categories mixed in registers",
         T, float, double) {
-        REQUIRE_MESSAGE(!ref_cases().empty(), "tests/reference/cases.txt not found");
+        REQUIRE_MESSAGE(dualquat_test::reference::data().error.empty(),
+                        dualquat_test::reference::data().error);
         for (const bool shuffled : {false, true}) {
             CAPTURE(shuffled);
             check_interpolator<T>(
@@ -768,7 +707,7 @@ TEST_SUITE("batch") {
                 const std::vector<T> ts(n, t);
                 std::vector<DQ<T>> per(n), shared(n);
                 batch_op(op, p.a.data(), p.b.data(), ts.data(), T(2), per.data(), n);
-                batch_op_shared(op, p.a.data(), p.b.data(), t, T(2), shared.data(), n);
+                batch_op(op, p.a.data(), p.b.data(), t, T(2), shared.data(), n);
                 for (std::size_t i = 0; i < n; ++i) CHECK(same_bits(per[i], shared[i]));
             }
         }
@@ -807,7 +746,7 @@ TEST_SUITE("batch") {
             CAPTURE(name);
             std::vector<DQ<T>> aos(n), aos_shared(n);
             batch_op(op, p.a.data(), p.b.data(), p.t.data(), T(0.5), aos.data(), n);
-            batch_op_shared(op, p.a.data(), p.b.data(), T(0.3), T(0.5), aos_shared.data(), n);
+            batch_op(op, p.a.data(), p.b.data(), T(0.3), T(0.5), aos_shared.data(), n);
             const std::vector<DQ<T>> zeros(n);
             SoA<T> so(zeros), so_shared(zeros);
             const dq::batch::Components<const T> ca = sa.view(), cb = sb.view();
@@ -904,7 +843,7 @@ TEST_SUITE("batch") {
             CAPTURE(name);
             CHECK_THROWS_AS(batch_op(op, a.data(), b.data(), t.data(), T(0.5), out.data(), 9),
                             std::logic_error);
-            CHECK_THROWS_AS(batch_op_shared(op, a.data(), b.data(), T(0.5), T(0.5), out.data(), 9),
+            CHECK_THROWS_AS(batch_op(op, a.data(), b.data(), T(0.5), T(0.5), out.data(), 9),
                             std::logic_error);
             for (const DQ<T>& z : out) CHECK(same_bits(z, DQ<T>::identity()));
             // NaN is not unit either.
@@ -912,12 +851,15 @@ TEST_SUITE("batch") {
             c[2].dual.x = std::numeric_limits<T>::quiet_NaN();
             CHECK_THROWS_AS(batch_op(op, c.data(), a.data(), t.data(), T(0.5), out.data(), 9),
                             std::logic_error);
-            CHECK_THROWS_AS(batch_op<T>(op, a.data(), nullptr, t.data(), T(0.5), out.data(), 9),
+            const DQ<T>* no_pose = nullptr;
+            const T* no_t = nullptr;
+            CHECK_THROWS_AS(batch_op(op, a.data(), no_pose, t.data(), T(0.5), out.data(), 9),
                             std::logic_error);
-            CHECK_THROWS_AS(batch_op<T>(op, a.data(), a.data(), nullptr, T(0.5), out.data(), 9),
+            CHECK_THROWS_AS(batch_op(op, a.data(), a.data(), no_t, T(0.5), out.data(), 9),
                             std::logic_error);
             // n = 0: nothing is read, null is fine.
-            CHECK_NOTHROW(batch_op<T>(op, nullptr, nullptr, nullptr, T(0.5), nullptr, 0));
+            CHECK_NOTHROW(
+                batch_op(op, no_pose, no_pose, no_t, T(0.5), static_cast<DQ<T>*>(nullptr), 0));
         }
         std::vector<DQ<T>> z = a;
         z[3].real = {T(0), T(0), T(0), T(0)};

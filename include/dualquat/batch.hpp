@@ -54,14 +54,7 @@
 #include <dualquat/vector3.hpp>
 
 // -Wpsabi: see batch_simd.hpp.
-#if defined(__clang__)
-#pragma clang diagnostic push
-#pragma clang diagnostic ignored "-Wunknown-warning-option"
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+DUALQUAT_BATCH_DIAGNOSTICS_PUSH
 
 namespace dualquat {
 namespace batch {
@@ -461,15 +454,17 @@ void pair_loop(const Op& op, const In& a, const In& b, const typename L::value_t
 }
 
 /// The preconditions of the pair functions (checked for every element before anything is
-/// written), then pair_loop(). `name` is the public function's, for the messages.
-template <class L, bool PerElement, class Op, class In, class Out>
-void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
-                       const typename L::value_type* t, const Out& out, std::size_t n) {
+/// written), then the driver for Op and the register width. `name` is the public function's, for
+/// the messages. The interpolators with a power interleave DUALQUAT_BATCH_PARTS registers
+/// (BatchLanesLong); DLB, without a transcendental chain, one register per step (BatchLanes).
+template <bool PerElement, class Op, class In, class Out, class T>
+void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b, const T* t,
+                       const Out& out, std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (a.non_null() && b.non_null() && out.non_null() && t != nullptr),
                     (std::string(name) + ": null pointer").c_str());
     DUALQUAT_ASSERT(all_unit(a, n) && all_unit(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
-    using T = typename L::value_type;
+    using L = std::conditional_t<has_screw_kernel<Op>::value, BatchLanesLong<T>, BatchLanes<T>>;
     if constexpr (std::is_same_v<Op, BatchDlb> && BatchRegister<T>::size <= 2) {
         // DLB with two lanes a register: the scalar kernel, its quaternions in registers
         // (quat_simd.hpp), is the faster (SSE2 double, n = 1024: 6.7 ns an element, 7.6 in
@@ -485,6 +480,18 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     } else {
         pair_loop<L, PerElement>(op, a, b, t, out, n);
     }
+}
+
+/// The bodies of the public pair functions, per layout: pose arrays, component arrays.
+template <bool PerElement, class Op, class T>
+void pairs(const char* name, const Op& op, const DualQuaternion<T>* a, const DualQuaternion<T>* b,
+           const T* t, DualQuaternion<T>* out, std::size_t n) {
+    checked_pair_loop<PerElement>(name, op, AosIn<T>{a}, AosIn<T>{b}, t, AosOut<T>{out}, n);
+}
+template <bool PerElement, class Op, class T>
+void pairs(const char* name, const Op& op, batch::Components<const T> a,
+           batch::Components<const T> b, const T* t, batch::Components<T> out, std::size_t n) {
+    checked_pair_loop<PerElement>(name, op, SoaIn<T>{a}, SoaIn<T>{b}, t, SoaOut<T>{out}, n);
 }
 
 template <class L, class In, class Out>
@@ -588,35 +595,27 @@ inline namespace DUALQUAT_BATCH_ABI {
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
             DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::sclerp", detail::BatchSclerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, t,
-        detail::AosOut<T>{out}, n);
+    detail::pairs<true>("batch::sclerp", detail::BatchSclerp{}, a, b, t, out, n);
 }
 /// @brief out[i] = sclerp(a[i], b[i], t) for i < n: one t for the whole batch.
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
             DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::sclerp", detail::BatchSclerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
-        detail::AosOut<T>{out}, n);
+    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &t, out, n);
 }
 /// @brief sclerp on eight component arrays (batch::Components), t per element.
 template <class T>
 void sclerp(detail::type_identity_t<Components<const T>> a,
             detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
             std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::sclerp", detail::BatchSclerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, t,
-        detail::SoaOut<T>{out}, n);
+    detail::pairs<true>("batch::sclerp", detail::BatchSclerp{}, a, b, t, out, n);
 }
 /// @brief sclerp on eight component arrays, one t for the batch.
 template <class T>
 void sclerp(detail::type_identity_t<Components<const T>> a,
             detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
             Components<T> out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::sclerp", detail::BatchSclerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
-        detail::SoaOut<T>{out}, n);
+    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &t, out, n);
 }
 
 /// @brief out[i] = seplerp(a[i], b[i], t[i]) for i < n.
@@ -624,35 +623,27 @@ void sclerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
              DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::seplerp", detail::BatchSeplerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, t,
-        detail::AosOut<T>{out}, n);
+    detail::pairs<true>("batch::seplerp", detail::BatchSeplerp{}, a, b, t, out, n);
 }
 /// @brief out[i] = seplerp(a[i], b[i], t) for i < n.
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
              DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::seplerp", detail::BatchSeplerp{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
-        detail::AosOut<T>{out}, n);
+    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &t, out, n);
 }
 /// @brief seplerp on eight component arrays, t per element.
 template <class T>
 void seplerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
              std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::seplerp", detail::BatchSeplerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, t,
-        detail::SoaOut<T>{out}, n);
+    detail::pairs<true>("batch::seplerp", detail::BatchSeplerp{}, a, b, t, out, n);
 }
 /// @brief seplerp on eight component arrays, one t for the batch.
 template <class T>
 void seplerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
              Components<T> out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::seplerp", detail::BatchSeplerp{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
-        detail::SoaOut<T>{out}, n);
+    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &t, out, n);
 }
 
 /// @brief out[i] = dlb(a[i], b[i], t[i]) for i < n.
@@ -660,35 +651,27 @@ void seplerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, DualQuaternion<T>* out,
          std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanes<T>, true>("batch::dlb", detail::BatchDlb{},
-                                                           detail::AosIn<T>{a}, detail::AosIn<T>{b},
-                                                           t, detail::AosOut<T>{out}, n);
+    detail::pairs<true>("batch::dlb", detail::BatchDlb{}, a, b, t, out, n);
 }
 /// @brief out[i] = dlb(a[i], b[i], t) for i < n.
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
          DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanes<T>, false>(
-        "batch::dlb", detail::BatchDlb{}, detail::AosIn<T>{a}, detail::AosIn<T>{b}, &t,
-        detail::AosOut<T>{out}, n);
+    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &t, out, n);
 }
 /// @brief dlb on eight component arrays, t per element.
 template <class T>
 void dlb(detail::type_identity_t<Components<const T>> a,
          detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
          std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanes<T>, true>("batch::dlb", detail::BatchDlb{},
-                                                           detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
-                                                           t, detail::SoaOut<T>{out}, n);
+    detail::pairs<true>("batch::dlb", detail::BatchDlb{}, a, b, t, out, n);
 }
 /// @brief dlb on eight component arrays, one t for the batch.
 template <class T>
 void dlb(detail::type_identity_t<Components<const T>> a,
          detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
          Components<T> out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanes<T>, false>(
-        "batch::dlb", detail::BatchDlb{}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b}, &t,
-        detail::SoaOut<T>{out}, n);
+    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &t, out, n);
 }
 
 /// @brief out[i] = kenlerp(a[i], b[i], t[i], beta) for i < n (one beta for the batch).
@@ -696,35 +679,27 @@ void dlb(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
              detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::AosIn<T>{a}, detail::AosIn<T>{b},
-        t, detail::AosOut<T>{out}, n);
+    detail::pairs<true>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, t, out, n);
 }
 /// @brief out[i] = kenlerp(a[i], b[i], t, beta) for i < n.
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
              detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::AosIn<T>{a}, detail::AosIn<T>{b},
-        &t, detail::AosOut<T>{out}, n);
+    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &t, out, n);
 }
 /// @brief kenlerp on eight component arrays, t per element.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, const T* t,
              detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, true>(
-        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
-        t, detail::SoaOut<T>{out}, n);
+    detail::pairs<true>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, t, out, n);
 }
 /// @brief kenlerp on eight component arrays, one t for the batch.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
              detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
-    detail::checked_pair_loop<detail::BatchLanesLong<T>, false>(
-        "batch::kenlerp", detail::BatchKenlerp<T>{beta}, detail::SoaIn<T>{a}, detail::SoaIn<T>{b},
-        &t, detail::SoaOut<T>{out}, n);
+    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &t, out, n);
 }
 
 /// @brief out[i] = normalize(in[i]) for i < n (dual_quaternion.hpp).
@@ -772,10 +747,6 @@ void transform_point(const DualQuaternion<T>* pose, const Vector3<T>* p, Vector3
 
 }  // namespace dualquat
 
-#if defined(__clang__)
-#pragma clang diagnostic pop
-#elif defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+DUALQUAT_BATCH_DIAGNOSTICS_POP
 
 #endif  // DUALQUAT_BATCH_HPP

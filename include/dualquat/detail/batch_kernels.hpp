@@ -25,14 +25,7 @@
 #include <dualquat/detail/series.hpp>
 
 // -Wpsabi: see batch_simd.hpp.
-#if defined(__clang__)
-#pragma clang diagnostic push
-#pragma clang diagnostic ignored "-Wunknown-warning-option"
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+DUALQUAT_BATCH_DIAGNOSTICS_PUSH
 
 namespace dualquat::detail {
 inline namespace DUALQUAT_BATCH_ABI {
@@ -338,10 +331,6 @@ struct BatchMath {
 }  // namespace DUALQUAT_BATCH_ABI
 }  // namespace dualquat::detail
 
-#if defined(__clang__)
-#pragma clang diagnostic pop
-#elif defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+DUALQUAT_BATCH_DIAGNOSTICS_POP
 
 #endif  // DUALQUAT_DETAIL_BATCH_KERNELS_HPP

@@ -109,15 +109,22 @@ static_assert(DUALQUAT_BATCH_VECTOR_BYTES == 16 || DUALQUAT_BATCH_VECTOR_BYTES =
 // Registers wider than the target's (a DUALQUAT_BATCH_VECTOR_BYTES above the default, the
 // tests of every width) make GCC and Clang note that passing them by value "changes the ABI":
 // every function of the batch headers is inlined, none passes a register across a call. The
-// batch headers silence -Wpsabi between push and pop.
+// batch headers silence -Wpsabi between DUALQUAT_BATCH_DIAGNOSTICS_PUSH and _POP.
 #if defined(__clang__)
-#pragma clang diagnostic push
-#pragma clang diagnostic ignored "-Wunknown-warning-option"
-#pragma clang diagnostic ignored "-Wpsabi"
+#define DUALQUAT_BATCH_DIAGNOSTICS_PUSH                                  \
+    _Pragma("clang diagnostic push")                                     \
+        _Pragma("clang diagnostic ignored \"-Wunknown-warning-option\"") \
+            _Pragma("clang diagnostic ignored \"-Wpsabi\"")
+#define DUALQUAT_BATCH_DIAGNOSTICS_POP _Pragma("clang diagnostic pop")
 #elif defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
+#define DUALQUAT_BATCH_DIAGNOSTICS_PUSH \
+    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wpsabi\"")
+#define DUALQUAT_BATCH_DIAGNOSTICS_POP _Pragma("GCC diagnostic pop")
+#else
+#define DUALQUAT_BATCH_DIAGNOSTICS_PUSH
+#define DUALQUAT_BATCH_DIAGNOSTICS_POP
 #endif
+DUALQUAT_BATCH_DIAGNOSTICS_PUSH
 
 namespace dualquat::detail {
 inline namespace DUALQUAT_BATCH_ABI {
@@ -766,10 +773,6 @@ using BatchLanesLong = MultiLanes<BatchRegister<T>, DUALQUAT_BATCH_PARTS>;
 }  // namespace DUALQUAT_BATCH_ABI
 }  // namespace dualquat::detail
 
-#if defined(__clang__)
-#pragma clang diagnostic pop
-#elif defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+DUALQUAT_BATCH_DIAGNOSTICS_POP
 
 #endif  // DUALQUAT_DETAIL_BATCH_SIMD_HPP
