@@ -599,9 +599,10 @@ void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
 }
 /// @brief out[i] = sclerp(a[i], b[i], t) for i < n: one t for the whole batch.
 template <class T>
-void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
+void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
             DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &t, out, n);
+    const T shared = t;
+    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &shared, out, n);
 }
 /// @brief sclerp on eight component arrays (batch::Components), t per element.
 template <class T>
@@ -613,9 +614,10 @@ void sclerp(detail::type_identity_t<Components<const T>> a,
 /// @brief sclerp on eight component arrays, one t for the batch.
 template <class T>
 void sclerp(detail::type_identity_t<Components<const T>> a,
-            detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
-            Components<T> out, std::size_t n) {
-    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &t, out, n);
+            detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
+            std::size_t n) {
+    const T shared = t;
+    detail::pairs<false>("batch::sclerp", detail::BatchSclerp{}, a, b, &shared, out, n);
 }
 
 /// @brief out[i] = seplerp(a[i], b[i], t[i]) for i < n.
@@ -627,9 +629,10 @@ void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
 }
 /// @brief out[i] = seplerp(a[i], b[i], t) for i < n.
 template <class T>
-void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
+void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
              DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &t, out, n);
+    const T shared = t;
+    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &shared, out, n);
 }
 /// @brief seplerp on eight component arrays, t per element.
 template <class T>
@@ -641,9 +644,10 @@ void seplerp(detail::type_identity_t<Components<const T>> a,
 /// @brief seplerp on eight component arrays, one t for the batch.
 template <class T>
 void seplerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
-             Components<T> out, std::size_t n) {
-    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &t, out, n);
+             detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
+             std::size_t n) {
+    const T shared = t;
+    detail::pairs<false>("batch::seplerp", detail::BatchSeplerp{}, a, b, &shared, out, n);
 }
 
 /// @brief out[i] = dlb(a[i], b[i], t[i]) for i < n.
@@ -655,9 +659,10 @@ void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, Dua
 }
 /// @brief out[i] = dlb(a[i], b[i], t) for i < n.
 template <class T>
-void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
+void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
          DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &t, out, n);
+    const T shared = t;
+    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &shared, out, n);
 }
 /// @brief dlb on eight component arrays, t per element.
 template <class T>
@@ -669,37 +674,40 @@ void dlb(detail::type_identity_t<Components<const T>> a,
 /// @brief dlb on eight component arrays, one t for the batch.
 template <class T>
 void dlb(detail::type_identity_t<Components<const T>> a,
-         detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
-         Components<T> out, std::size_t n) {
-    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &t, out, n);
+         detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
+         std::size_t n) {
+    const T shared = t;
+    detail::pairs<false>("batch::dlb", detail::BatchDlb{}, a, b, &shared, out, n);
 }
 
 /// @brief out[i] = kenlerp(a[i], b[i], t[i], beta) for i < n (one beta for the batch).
 /// @pre as for batch::sclerp.
 template <class T>
-void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
-             detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
+void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, scalar_t<T> beta,
+             DualQuaternion<T>* out, std::size_t n) {
     detail::pairs<true>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, t, out, n);
 }
 /// @brief out[i] = kenlerp(a[i], b[i], t, beta) for i < n.
 template <class T>
-void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, detail::type_identity_t<T> t,
-             detail::type_identity_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &t, out, n);
+void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
+             scalar_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
+    const T shared = t;
+    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &shared, out, n);
 }
 /// @brief kenlerp on eight component arrays, t per element.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, const T* t,
-             detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
+             detail::type_identity_t<Components<const T>> b, const T* t, scalar_t<T> beta,
+             Components<T> out, std::size_t n) {
     detail::pairs<true>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, t, out, n);
 }
 /// @brief kenlerp on eight component arrays, one t for the batch.
 template <class T>
 void kenlerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, detail::type_identity_t<T> t,
-             detail::type_identity_t<T> beta, Components<T> out, std::size_t n) {
-    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &t, out, n);
+             detail::type_identity_t<Components<const T>> b, scalar_t<T> t, scalar_t<T> beta,
+             Components<T> out, std::size_t n) {
+    const T shared = t;
+    detail::pairs<false>("batch::kenlerp", detail::BatchKenlerp<T>{beta}, a, b, &shared, out, n);
 }
 
 /// @brief out[i] = normalize(in[i]) for i < n (dual_quaternion.hpp).

@@ -56,7 +56,27 @@ struct type_identity {
 template <class T>
 using type_identity_t = typename type_identity<T>::type;
 
+/// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly.
+template <class T>
+struct ScalarArg {
+    T value;
+    template <class S,
+              std::enable_if_t<std::is_arithmetic_v<S> && !std::is_same_v<S, bool>, int> = 0>
+    constexpr ScalarArg(S s) noexcept  // NOLINT(google-explicit-constructor): the point
+        : value(static_cast<T>(s)) {}
+    constexpr operator T() const noexcept { return value; }  // NOLINT(google-explicit-constructor)
+};
+
 }  // namespace detail
+
+/// @brief The type of every scalar parameter passed by value (`t`, `beta`, an exponent, a weight,
+/// a tolerance): any arithmetic value (not bool), converted to the poses' precision T.
+///
+/// So `sclerp(a, b, 0.3)` compiles warning-free for float poses (also under -Wconversion), and T
+/// is always deduced from the poses, never from a literal. Arrays of scalars (`const T* t`) take
+/// exactly T.
+template <class T>
+using scalar_t = typename detail::type_identity<detail::ScalarArg<T>>::type;
 
 /// pi in the precision T (C++20 has std::numbers::pi_v).
 template <class T>

@@ -69,13 +69,13 @@ template <class T>
     return {-a.real, -a.dual};
 }
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator*(detail::type_identity_t<T> s,
+[[nodiscard]] constexpr DualQuaternion<T> operator*(scalar_t<T> s,
                                                     const DualQuaternion<T>& a) noexcept {
     return {s * a.real, s * a.dual};
 }
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
-                                                    detail::type_identity_t<T> s) noexcept {
+                                                    scalar_t<T> s) noexcept {
     return s * a;
 }
 
@@ -157,7 +157,7 @@ template <class T>
 /// float. NaN or infinite input is never unit.
 template <class T>
 [[nodiscard]] bool is_unit(const DualQuaternion<T>& a,
-                           detail::type_identity_t<T> tolerance = Tolerance<T>::unit()) noexcept {
+                           scalar_t<T> tolerance = Tolerance<T>::unit()) noexcept {
     const T n2 = dot(a.real, a.real);
     const T d2 = dot(a.dual, a.dual);
     const T scale = d2 > T(1) ? std::sqrt(d2) : T(1);

@@ -172,8 +172,7 @@ template <class T, glm::qualifier Q>
 /// @pre a, b unit.
 template <class T, glm::qualifier Q>
 [[nodiscard]] glm::tdualquat<T, Q> sclerp(const glm::tdualquat<T, Q>& a,
-                                          const glm::tdualquat<T, Q>& b,
-                                          detail::type_identity_t<T> t) {
+                                          const glm::tdualquat<T, Q>& b, scalar_t<T> t) {
     return to_glm<T, Q>(dualquat::sclerp(from_glm(a), from_glm(b), t));
 }
 
@@ -181,8 +180,7 @@ template <class T, glm::qualifier Q>
 /// @pre a, b unit.
 template <class T, glm::qualifier Q>
 [[nodiscard]] glm::tdualquat<T, Q> seplerp(const glm::tdualquat<T, Q>& a,
-                                           const glm::tdualquat<T, Q>& b,
-                                           detail::type_identity_t<T> t) {
+                                           const glm::tdualquat<T, Q>& b, scalar_t<T> t) {
     return to_glm<T, Q>(dualquat::seplerp(from_glm(a), from_glm(b), t));
 }
 
@@ -191,7 +189,7 @@ template <class T, glm::qualifier Q>
 /// @pre a, b unit.
 template <class T, glm::qualifier Q>
 [[nodiscard]] glm::tdualquat<T, Q> dlb(const glm::tdualquat<T, Q>& a, const glm::tdualquat<T, Q>& b,
-                                       detail::type_identity_t<T> t) {
+                                       scalar_t<T> t) {
     return to_glm<T, Q>(dualquat::dlb(from_glm(a), from_glm(b), t));
 }
 
@@ -199,17 +197,15 @@ template <class T, glm::qualifier Q>
 /// @pre a, b unit.
 template <class T, glm::qualifier Q>
 [[nodiscard]] glm::tdualquat<T, Q> kenlerp(const glm::tdualquat<T, Q>& a,
-                                           const glm::tdualquat<T, Q>& b,
-                                           detail::type_identity_t<T> t,
-                                           detail::type_identity_t<T> beta) {
+                                           const glm::tdualquat<T, Q>& b, scalar_t<T> t,
+                                           scalar_t<T> beta) {
     return to_glm<T, Q>(dualquat::kenlerp(from_glm(a), from_glm(b), t, beta));
 }
 
 /// pow() on glm::tdualquat: zeta^e of this exact element (no sign flip).
 /// @pre zeta unit.
 template <class T, glm::qualifier Q>
-[[nodiscard]] glm::tdualquat<T, Q> pow(const glm::tdualquat<T, Q>& unit_dq,
-                                       detail::type_identity_t<T> e) {
+[[nodiscard]] glm::tdualquat<T, Q> pow(const glm::tdualquat<T, Q>& unit_dq, scalar_t<T> e) {
     return to_glm<T, Q>(dualquat::pow(from_glm(unit_dq), e));
 }
 

@@ -227,8 +227,7 @@ template <class Kernel, class T>
 /// sin(angle), exact for equal inputs and for t = 0.
 /// @pre q0, q1 unit.
 template <class T>
-[[nodiscard]] Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1,
-                                  detail::type_identity_t<T> t) {
+[[nodiscard]] Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, scalar_t<T> t) {
     DUALQUAT_ASSERT(std::fabs(dot(q0, q0) - T(1)) <= Tolerance<T>::unit() &&
                         std::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
                     "slerp: the quaternions must be unit; normalize() them");
@@ -236,8 +235,8 @@ template <class T>
     const detail::PoseRegs<T> a = {detail::qs::load(q0), {}};
     const detail::PoseRegs<T> b = {detail::qs::load(q1), {}};
     const detail::ScrewPrep<T> p = detail::screw_prepare<false>(a, b);
-    const detail::PowerScalars<T> k = detail::screw_scalars<false>(p, t);
-    return detail::qs::store(detail::screw_step<false>(a, b, p, k, t).real);
+    const detail::PowerScalars<T> k = detail::screw_scalars<false>(p, T(t));
+    return detail::qs::store(detail::screw_step<false>(a, b, p, k, T(t)).real);
 }
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
@@ -249,9 +248,9 @@ template <class T>
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
-                                        detail::type_identity_t<T> t) {
+                                        scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp: inputs must be unit; normalize() them");
-    return detail::screw_interpolate(detail::SeplerpKernel{}, a, b, t);
+    return detail::screw_interpolate(detail::SeplerpKernel{}, a, b, T(t));
 }
 
 /// @brief DLB, dual-quaternion linear blending (Kavan et al., "Geometric skinning with
@@ -265,9 +264,9 @@ template <class T>
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
-                                    detail::type_identity_t<T> t) {
+                                    scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb: inputs must be unit; normalize() them");
-    return detail::dlb_kernel(a, b, t);
+    return detail::dlb_kernel(a, b, T(t));
 }
 
 /// @brief ScLERP, screw linear interpolation (Kavan et al., "Dual quaternions for rigid
@@ -287,9 +286,9 @@ template <class T>
 /// costs 12-25 % of a sclerp; dlb, kenlerp and seplerp do not have this limit.)
 template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
-                                       detail::type_identity_t<T> t) {
+                                       scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp: inputs must be unit; normalize() them");
-    return detail::screw_interpolate(detail::SclerpKernel{}, a, b, t);
+    return detail::screw_interpolate(detail::SclerpKernel{}, a, b, T(t));
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
@@ -304,10 +303,9 @@ template <class T>
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> kenlerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
-                                        detail::type_identity_t<T> t,
-                                        detail::type_identity_t<T> beta) {
+                                        scalar_t<T> t, scalar_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
-    return detail::screw_interpolate(detail::KenlerpKernel<T>{{}, beta}, a, b, t);
+    return detail::screw_interpolate(detail::KenlerpKernel<T>{{}, beta}, a, b, T(t));
 }
 
 }  // namespace dualquat

@@ -118,13 +118,12 @@ template <class T>
 /// translation grows like |t| / sin(theta / 2)); integer powers stay accurate. For r = -1
 /// exactly the rotation axis of a non-integer power is taken along the translation (z if none).
 template <class T>
-[[nodiscard]] DualQuaternion<T> pow(const DualQuaternion<T>& unit_dq,
-                                    detail::type_identity_t<T> e) {
+[[nodiscard]] DualQuaternion<T> pow(const DualQuaternion<T>& unit_dq, scalar_t<T> e) {
     DUALQUAT_ASSERT(is_unit(unit_dq), "pow: the dual quaternion must be unit; normalize() it");
     if (unit_dq.real.w >= T(0)) {
-        return detail::pow_nonnegative(unit_dq, e);
+        return detail::pow_nonnegative(unit_dq, T(e));
     }
-    return detail::pow_negative(unit_dq, e);
+    return detail::pow_negative(unit_dq, T(e));
 }
 
 /// @brief The logarithm of a unit dual quaternion: the pure dual vector

@@ -49,13 +49,11 @@ template <class T>
     return {-a.w, -a.x, -a.y, -a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator*(detail::type_identity_t<T> s,
-                                                const Quaternion<T>& a) noexcept {
+[[nodiscard]] constexpr Quaternion<T> operator*(scalar_t<T> s, const Quaternion<T>& a) noexcept {
     return {s * a.w, s * a.x, s * a.y, s * a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a,
-                                                detail::type_identity_t<T> s) noexcept {
+[[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a, scalar_t<T> s) noexcept {
     return s * a;
 }
 
@@ -139,8 +137,7 @@ template <class T>
 /// @f[ q = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\hat n) @f]
 /// @pre |unit_axis| = 1 (within Tolerance<T>::unit()).
 template <class T>
-[[nodiscard]] Quaternion<T> from_axis_angle(const Vector3<T>& unit_axis,
-                                            detail::type_identity_t<T> angle) {
+[[nodiscard]] Quaternion<T> from_axis_angle(const Vector3<T>& unit_axis, scalar_t<T> angle) {
     DUALQUAT_ASSERT(std::fabs(dot(unit_axis, unit_axis) - T(1)) <= Tolerance<T>::unit(),
                     "from_axis_angle: the axis must be a unit vector");
     const T h = angle / T(2);

@@ -33,19 +33,16 @@ template <class T>
     return {-a.x, -a.y, -a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator*(detail::type_identity_t<T> s,
-                                             const Vector3<T>& a) noexcept {
+[[nodiscard]] constexpr Vector3<T> operator*(scalar_t<T> s, const Vector3<T>& a) noexcept {
     return {s * a.x, s * a.y, s * a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator*(const Vector3<T>& a,
-                                             detail::type_identity_t<T> s) noexcept {
+[[nodiscard]] constexpr Vector3<T> operator*(const Vector3<T>& a, scalar_t<T> s) noexcept {
     return s * a;
 }
 /// Division by a scalar: IEEE semantics (s = 0 gives infinities or NaN, never a trap).
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator/(const Vector3<T>& a,
-                                             detail::type_identity_t<T> s) noexcept {
+[[nodiscard]] constexpr Vector3<T> operator/(const Vector3<T>& a, scalar_t<T> s) noexcept {
     return {a.x / s, a.y / s, a.z / s};
 }
 
