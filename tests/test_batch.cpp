@@ -413,34 +413,6 @@ void batch_op(Op op, const DQ<T>* a, const DQ<T>* b, TArg t, T beta, DQ<T>* out,
             return dq::batch::kenlerp(a, b, t, beta, out, n);
     }
 }
-/// The same operation through a lane policy chosen by the test (fallback, other widths), and
-/// for the interpolators with a power, through the driver chosen by the test (Staged).
-template <class Lanes, bool Staged = false, class T>
-void lanes_op(Op op, const DQ<T>* a, const DQ<T>* b, const T* t, T beta, DQ<T>* out,
-              std::size_t n) {
-    const dqd::AosIn<T> ia{a};
-    const dqd::AosIn<T> ib{b};
-    const dqd::AosOut<T> io{out};
-    // Both drivers of the interpolators with a power (batch.hpp picks one by register width).
-    const auto loop = [&](const auto& batch_op) {
-        if constexpr (Staged && dqd::has_screw_kernel<std::decay_t<decltype(batch_op)>>::value) {
-            dqd::staged_pair_loop<Lanes, true>(batch_op, ia, ib, t, io, n);
-        } else {
-            dqd::pair_loop<Lanes, true>(batch_op, ia, ib, t, io, n);
-        }
-    };
-    switch (op) {
-        case Op::sclerp:
-            return loop(dqd::BatchSclerp{});
-        case Op::seplerp:
-            return loop(dqd::BatchSeplerp{});
-        case Op::dlb:
-            return loop(dqd::BatchDlb{});
-        case Op::kenlerp:
-            return loop(dqd::BatchKenlerp<T>{beta});
-    }
-}
-
 /// Component arrays of a pose array (and back).
 template <class T>
 struct SoA {
@@ -657,6 +629,17 @@ TEST_SUITE("batch") {
                         << " beta " << beta << ": worst difference to the scalar "
                         << static_cast<double>(worst / eps<T>()) << " eps");
                 CHECK(worst <= 16 * eps<T>() * (1 + std::fabs(L(beta))));
+                // The batch kernels are the scalar functions' kernels on packs: the same bits,
+                // unless the compiler contracts multiply-adds differently in the two (FMA).
+                std::size_t mismatches = 0;
+                for (std::size_t i = 0; i < n; ++i) {
+                    mismatches +=
+                        same_bits(out[i], scalar_op(op, p.a[i], p.b[i], p.t[i], beta)) ? 0u : 1u;
+                }
+                MESSAGE(mismatches << " of " << n << " elements differ from the scalar in bits");
+#if !defined(__FMA__)
+                CHECK(mismatches == 0);
+#endif
             }
         }
     }
@@ -866,140 +849,5 @@ TEST_SUITE("batch") {
         CHECK_THROWS_AS(dq::batch::normalize(z.data(), out.data(), 9), std::logic_error);
         CHECK_NOTHROW(dq::batch::normalize<T>(nullptr, nullptr, 0));
         CHECK_NOTHROW(dq::batch::transform_point<T>(DQ<T>::identity(), nullptr, nullptr, 0));
-    }
-
-    TEST_CASE_TEMPLATE(
-        "the lane atan2 is within 2 ulps of long-double atan2 on the quadrant, tiny angles and "
-        "sector bounds included",
-        T, float, double) {
-        using Lanes = dqd::BatchLanes<T>;
-        using K = dqd::BatchMath<Lanes>;
-        constexpr std::size_t N = Lanes::size;
-        Rng rng{41};
-        std::vector<T> s, w;
-        for (int i = 0; i < 20000; ++i) {  // uniform angle
-            const double a = rng.uniform01() * 1.5707963267948966;
-            s.push_back(static_cast<T>(std::sin(a)));
-            w.push_back(static_cast<T>(std::cos(a)));
-        }
-        for (const double a : {0.0, 1e-30, 1e-12, 1e-7, 1e-3, 0.39269908169872414,
-                               1.1780972450961724, 0.7853981633974483, 1.5707963267948966}) {
-            for (const double d : {-1e-7, 0.0, 1e-7}) {  // both sides of the sector bounds
-                s.push_back(static_cast<T>(std::sin(a + d) * 3));  // not unit: any scale
-                w.push_back(static_cast<T>(std::cos(a + d) * 3));
-            }
-        }
-        s.push_back(T(1)), w.push_back(T(0));
-        s.push_back(T(0)), w.push_back(T(1));
-        while (s.size() % N != 0) s.push_back(T(0.5)), w.push_back(T(0.5));
-        real worst = 0, worst_vs_scalar = 0;
-        for (std::size_t i = 0; i < s.size(); i += N) {
-            const auto y = K::atan2_first_quadrant(Lanes::load(dqd::bytes_of(&s[i])),
-                                                   Lanes::load(dqd::bytes_of(&w[i])));
-            T r[N];
-            Lanes::store(dqd::bytes_of(r), y);
-            for (std::size_t j = 0; j < N; ++j) {
-                const real exact = std::atan2(L(s[i + j]), L(w[i + j]));
-                const real scale = exact > 0 ? exact : real(1);
-                worst = nan_max(worst, std::fabs(L(r[j]) - exact) / scale / eps<T>());
-                const T sc = dqd::atan2_first_quadrant(s[i + j], w[i + j]);
-                worst_vs_scalar =
-                    nan_max(worst_vs_scalar, std::fabs(L(r[j]) - L(sc)) / scale / eps<T>());
-            }
-        }
-        MESSAGE("lane atan2: " << static_cast<double>(worst) << " ulp from long double, "
-                               << static_cast<double>(worst_vs_scalar) << " from the scalar");
-        CHECK(worst <= 2);
-        CHECK(worst_vs_scalar <= 3);
-    }
-
-    TEST_CASE_TEMPLATE(
-        "the lane sincos is within 2 ulps of long double up to the reduction limit, both signs, "
-        "near multiples of pi/2",
-        T, float, double) {
-        using Lanes = dqd::BatchLanes<T>;
-        using K = dqd::BatchMath<Lanes>;
-        constexpr std::size_t N = Lanes::size;
-        const T limit = dqd::FastMath<T>::reduction_limit;
-        Rng rng{43};
-        std::vector<T> x;
-        x.reserve(24300);
-        for (int i = 0; i < 20000; ++i) x.push_back(rng.uniform(-limit, limit));
-        for (int i = 0; i < 4000; ++i) x.push_back(rng.uniform(T(-4), T(4)));
-        for (int k = -40; k <= 40; ++k) {
-            const T c = static_cast<T>(k * 1.5707963267948966);
-            x.push_back(c);
-            x.push_back(std::nextafter(c, T(-1e9)));
-            x.push_back(std::nextafter(c, T(1e9)));
-        }
-        x.push_back(T(0));
-        x.push_back(-T(0));
-        x.push_back(limit);
-        x.push_back(-limit);
-        while (x.size() % N != 0) x.push_back(T(1));
-        real ws = 0, wc = 0;
-        for (std::size_t i = 0; i < x.size(); i += N) {
-            typename Lanes::V sn{}, cs{};
-            K::sincos(Lanes::load(dqd::bytes_of(&x[i])), sn, cs);
-            T rs[N], rc[N];
-            Lanes::store(dqd::bytes_of(rs), sn);
-            Lanes::store(dqd::bytes_of(rc), cs);
-            for (std::size_t j = 0; j < N; ++j) {
-                // As in test_fast_math.cpp: relative to max(|f(x)|, eps |x|) (x carries half an
-                // ulp, which is what matters near a zero of the function).
-                const real xs = L(x[i + j]);
-                const real fl = std::max(eps<T>() * std::fabs(xs), real(1e-300));
-                ws = nan_max(ws, std::fabs(L(rs[j]) - std::sin(xs)) /
-                                     std::max(std::fabs(std::sin(xs)), fl) / eps<T>());
-                wc = nan_max(wc, std::fabs(L(rc[j]) - std::cos(xs)) /
-                                     std::max(std::fabs(std::cos(xs)), fl) / eps<T>());
-            }
-        }
-        MESSAGE("lane sincos: sin " << static_cast<double>(ws) << " ulp, cos "
-                                    << static_cast<double>(wc) << " ulp");
-        CHECK(ws <= 2);
-        CHECK(wc <= 2);
-    }
-
-    TEST_CASE_TEMPLATE(
-        "the portable fallback (one lane, and four interleaved) and every register width and "
-        "part count, through both drivers, agree with the scalar functions",
-        T, float, double) {
-        const Pairs<T> p = hard_pairs<T>(77, 47);
-        const std::size_t n = p.a.size();
-        for (const Op op : all_ops) {
-            const std::string name = op_name(op);
-            CAPTURE(name);
-            std::vector<DQ<T>> base(n);
-            batch_op(op, p.a.data(), p.b.data(), p.t.data(), T(2), base.data(), n);
-            std::vector<std::vector<DQ<T>>> results = {base};
-            const auto with = [&](auto lanes) {
-                using Lanes = decltype(lanes);
-                std::vector<DQ<T>> r(n), staged(n);
-                lanes_op<Lanes>(op, p.a.data(), p.b.data(), p.t.data(), T(2), r.data(), n);
-                lanes_op<Lanes, true>(op, p.a.data(), p.b.data(), p.t.data(), T(2), staged.data(),
-                                      n);
-                results.push_back(r);
-                results.push_back(staged);
-            };
-            with(dqd::ScalarLanes<T>{});
-            with(dqd::MultiLanes<dqd::ScalarLanes<T>, 4>{});
-#if DUALQUAT_BATCH_HAS_VECTOR
-            with(dqd::VectorLanes<T, 16 / sizeof(T)>{});
-            with(dqd::VectorLanes<T, 32 / sizeof(T)>{});
-            with(dqd::VectorLanes<T, 64 / sizeof(T)>{});
-            with(dqd::MultiLanes<dqd::VectorLanes<T, 16 / sizeof(T)>, 3>{});
-            with(dqd::MultiLanes<dqd::VectorLanes<T, 32 / sizeof(T)>, 2>{});
-            with(dqd::MultiLanes<dqd::VectorLanes<T, 64 / sizeof(T)>, 2>{});
-#endif
-            for (std::size_t k = 0; k < results.size(); ++k) {
-                CAPTURE(k);
-                for (std::size_t i = 0; i < n; ++i) {
-                    const DQ<T> s = scalar_op(op, p.a[i], p.b[i], p.t[i], T(2));
-                    CHECK(dq_err(results[k][i], flat(s), pose_scale(p.a[i], p.b[i]), false) <=
-                          48 * eps<T>());
-                }
-            }
-        }
     }
 }

@@ -372,7 +372,7 @@ TEST_SUITE("edge cases") {
         CHECK_THROWS_AS((void)dq::pow(twice, T(0.5)), std::logic_error);
         CHECK_THROWS_AS((void)dq::log(twice), std::logic_error);
         CHECK_THROWS_AS((void)dq::to_screw(twice), std::logic_error);
-        CHECK_THROWS_AS((void)dq::from_axis_angle(dq::Vector3<T>{1, 1, 0}, T(1)), std::logic_error);
+        CHECK_THROWS_AS((void)dq::from_axis_angle(dq::Vector3<T>{0, 0, 0}, T(1)), std::logic_error);
         CHECK_THROWS_AS(
             (void)dq::from_screw(dq::ScrewParameters<T>{T(1), T(0), {1, 1, 0}, {0, 0, 0}}),
             std::logic_error);

@@ -2,7 +2,8 @@
 #define DUALQUAT_CONFIG_HPP
 
 /// @file
-/// @brief Precondition checks, tolerances and the small type utilities every header shares.
+/// @brief Precondition checks, tolerances, the scalar-parameter type, and the configuration every
+/// header shares: which SIMD registers the build uses and the ABI namespace named after it.
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,25 +21,122 @@
 ///   the check compiles to nothing; the condition is not evaluated;
 /// - else it prints the condition, the message and the location to stderr and aborts.
 ///
-/// Every translation unit of a program must see the same definition (the functions that use
-/// it are inline).
+/// Translation units may choose differently: the choice is part of the ABI namespace (below),
+/// so each keeps its own copies of the functions.
 #ifndef DUALQUAT_ASSERT
 #if defined(DUALQUAT_ASSERT_THROWS)
 #include <stdexcept>
 #define DUALQUAT_ASSERT(cond, msg) ((cond) ? static_cast<void>(0) : throw std::logic_error(msg))
+#define DUALQUAT_ABI_ASSERT throw
 #elif (defined(NDEBUG) || defined(DUALQUAT_DISABLE_ASSERTS)) && !defined(DUALQUAT_ENABLE_ASSERTS)
 // Neither operand is evaluated; naming both keeps variables used only in checks "used".
 #define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0) + sizeof(msg))
+#define DUALQUAT_ABI_ASSERT off
 #else
 #define DUALQUAT_ASSERT(cond, msg) \
     ((cond) ? static_cast<void>(0) \
             : ::dualquat::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
+#define DUALQUAT_ABI_ASSERT abort
 #endif
+#else
+#define DUALQUAT_ABI_ASSERT user
+#endif
+
+/// @def DUALQUAT_NO_SIMD
+/// @brief The one opt-out of the library's SIMD code: define it (before the first include) and
+/// every function, scalar and batch, runs plain C++ on plain members. Without it, GCC >= 12 and
+/// Clang >= 14 on x86 use vector registers (SSE2 at plain -O2, AVX / AVX2 / AVX-512 when your
+/// -m flags enable them); other compilers and targets get the plain code anyway.
+#if !defined(DUALQUAT_NO_SIMD) && defined(__SSE2__) &&                 \
+    ((defined(__clang__) && __clang_major__ >= 14) ||                  \
+     (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12)) && \
+    !defined(__CUDACC__)
+#define DUALQUAT_SIMD 1
+#else
+#define DUALQUAT_SIMD 0
+#endif
+
+// The instruction set the code is compiled for, as one token.
+#if defined(__AVX512F__)
+#define DUALQUAT_ABI_ISA avx512
+#elif defined(__AVX2__) && defined(__FMA__)
+#define DUALQUAT_ABI_ISA avx2fma
+#elif defined(__AVX2__)
+#define DUALQUAT_ABI_ISA avx2
+#elif defined(__AVX__)
+#define DUALQUAT_ABI_ISA avx
+#elif defined(__FMA__)
+#define DUALQUAT_ABI_ISA fma
+#elif defined(__SSE4_1__)
+#define DUALQUAT_ABI_ISA sse41
+#elif defined(__SSE2__)
+#define DUALQUAT_ABI_ISA sse2
+#else
+#define DUALQUAT_ABI_ISA generic
+#endif
+#if DUALQUAT_SIMD
+#define DUALQUAT_ABI_REGS simd
+#else
+#define DUALQUAT_ABI_REGS plain
+#endif
+#if defined(__FAST_MATH__)
+#define DUALQUAT_ABI_MATH fastmath
+#else
+#define DUALQUAT_ABI_MATH ieee
+#endif
+
+#define DUALQUAT_CAT5_(a, b, c, d, e) a##_##b##_##c##_##d##_##e
+#define DUALQUAT_CAT5(a, b, c, d, e) DUALQUAT_CAT5_(a, b, c, d, e)
+/// @def DUALQUAT_ABI
+/// @brief The inline namespace of every function of the library, named from the configuration
+/// (e.g. `dualquat::abi_simd_avx2fma_abort_ieee::sclerp<float>`): the registers, the
+/// instruction set, the assertion mode and -ffast-math. Translation units built with different
+/// flags or macros (a module with -mavx2, one with DUALQUAT_NO_SIMD) keep their own copies
+/// instead of the linker merging them into one, which could run AVX2 code from a file compiled
+/// for SSE2, or one calling convention's helper from the other's caller. The types
+/// (`DualQuaternion<T>` and the rest) are outside it and keep one name in every configuration,
+/// so your own functions taking them link across such files.
+#define DUALQUAT_ABI                                                                  \
+    DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, \
+                  DUALQUAT_ABI_MATH)
+
+// Forced inlining of the kernels' building blocks, only when optimizing: at -O0 (debug
+// builds, sanitizers) it only multiplies compile time and memory.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__)
+#define DUALQUAT_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define DUALQUAT_INLINE __forceinline
+#else
+#define DUALQUAT_INLINE inline
+#endif
+// Always inlined, also at -O0: the member functions of the types (outside the ABI namespace), so
+// that no out-of-line copy compiled for one instruction set is shared with files compiled for
+// another.
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQUAT_MEMBER inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define DUALQUAT_MEMBER __forceinline
+#else
+#define DUALQUAT_MEMBER inline
+#endif
+// The same for a lambda's call operator: `[&](auto i) DUALQUAT_LAMBDA_INLINE { ... }`.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__)
+#define DUALQUAT_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define DUALQUAT_LAMBDA_INLINE
+#endif
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQUAT_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define DUALQUAT_NOINLINE __declspec(noinline)
+#else
+#define DUALQUAT_NOINLINE
 #endif
 
 namespace dualquat {
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 [[noreturn]] inline void assertion_failed(const char* cond, const char* msg, const char* file,
                                           int line) noexcept {
@@ -47,8 +145,9 @@ namespace detail {
     std::abort();
 }
 
-/// `std::type_identity_t` (C++20): keeps a scalar parameter out of template argument
-/// deduction, so that `sclerp(a, b, 0.5)` compiles for `DualQuaternion<float>`.
+}  // namespace DUALQUAT_ABI
+
+/// `std::type_identity_t` (C++20): keeps a parameter out of template argument deduction.
 template <class T>
 struct type_identity {
     using type = T;
@@ -56,21 +155,25 @@ struct type_identity {
 template <class T>
 using type_identity_t = typename type_identity<T>::type;
 
-/// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly.
+/// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly
+/// (and, inside the library, a T itself: T may be a SIMD pack there).
 template <class T>
 struct ScalarArg {
     T value;
     template <class S,
-              std::enable_if_t<std::is_arithmetic_v<S> && !std::is_same_v<S, bool>, int> = 0>
-    constexpr ScalarArg(S s) noexcept  // NOLINT(google-explicit-constructor): the point
+              std::enable_if_t<(std::is_arithmetic_v<S> && !std::is_same_v<S, bool>) ||
+                                   std::is_same_v<S, T>,
+                               int> = 0>
+    DUALQUAT_MEMBER constexpr ScalarArg(S s) noexcept  // NOLINT(google-explicit-constructor)
         : value(static_cast<T>(s)) {}
-    constexpr operator T() const noexcept { return value; }  // NOLINT(google-explicit-constructor)
+    // NOLINTNEXTLINE(google-explicit-constructor): the point
+    DUALQUAT_MEMBER constexpr operator T() const noexcept { return value; }
 };
 
 }  // namespace detail
 
 /// @brief The type of every scalar parameter passed by value (`t`, `beta`, an exponent, a weight,
-/// a tolerance): any arithmetic value (not bool), converted to the poses' precision T.
+/// a tolerance, an angle): any arithmetic value (not bool), converted to the poses' precision T.
 ///
 /// So `sclerp(a, b, 0.3)` compiles warning-free for float poses (also under -Wconversion), and T
 /// is always deduced from the poses, never from a literal. Arrays of scalars (`const T* t`) take
@@ -96,7 +199,7 @@ struct Tolerance {
     /// pow, log, sclerp... accept. sqrt(machine epsilon): half the digits. Data that drifted
     /// further has to go through normalize() first; data closer is handled, and the outputs'
     /// error grows by about the defect (first order).
-    [[nodiscard]] static constexpr T unit() noexcept {
+    [[nodiscard]] DUALQUAT_MEMBER static constexpr T unit() noexcept {
         if constexpr (std::is_same_v<T, float>) {
             return T(3.5e-4);
         } else {

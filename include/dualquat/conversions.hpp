@@ -5,7 +5,7 @@
 /// @brief Rotation + translation <-> dual quaternion, point and vector transforms, and 4x4
 /// matrices (column-major, like GLM and OpenGL).
 ///
-/// Reference: MATH.md §1. Convention x' = R x + t ("rotate, then translate"), d = 1/2 t r.
+/// Reference: docs/math.md §1. Convention x' = R x + t ("rotate, then translate"), d = 1/2 t r.
 /// The article's Eq. (1) prints d = 1/2 r t, which is x' = R (x + t): ERRATA E1.
 
 #include <array>
@@ -18,6 +18,7 @@
 #include <dualquat/vector3.hpp>
 
 namespace dualquat {
+inline namespace DUALQUAT_ABI {
 
 /// @brief The transform x' = R x + t as a dual quaternion:
 /// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
@@ -60,7 +61,7 @@ template <class T>
 }
 
 /// @brief x' = R x + t, in closed form (no quaternion products; equal to the sandwich
-/// zeta (1 + eps x) zeta^dagger with the combined conjugate, MATH.md §1):
+/// zeta (1 + eps x) zeta^dagger with the combined conjugate, docs/math.md §1):
 /// @f[ x' = x + 2\,\big(\vec v\times(\vec v\times x + w\,x + \vec v_d) + w\,\vec v_d - w_d\,\vec v\big) @f]
 /// (R x = x + 2 v x (v x x + w x) and t = 2 (w v_d - w_d v + v x v_d) share one cross product.)
 /// @pre zeta unit.
@@ -69,8 +70,9 @@ template <class T>
                                                    const Vector3<T>& p) noexcept {
     const Vector3<T> v = vector_part(unit_dq.real);
     const Vector3<T> vd = vector_part(unit_dq.dual);
-    const T w = unit_dq.real.w;
-    return p + T(2) * (cross(v, cross(v, p) + w * p + vd) + w * vd - unit_dq.dual.w * v);
+    const auto& w = unit_dq.real.w;
+    const Vector3<T> h = cross(v, cross(v, p) + w * p + vd) + w * vd - unit_dq.dual.w * v;
+    return p + (h + h);  // 2 h, exactly; written so that T may be a SIMD pack (batch.hpp)
 }
 
 /// @brief x' = R x: directions and normals are rotated, never translated.
@@ -109,7 +111,10 @@ template <class T>
             T(1)};
 }
 
+}  // namespace DUALQUAT_ABI
+
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 // A 3x3 matrix, column-major like the 4x4 ones: c[3 * col + row].
 template <class T>
@@ -197,7 +202,10 @@ template <class T>
     return (T(1) / std::sqrt(dot(c, c))) * c;
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The rigid transform of a 4x4 column-major matrix (the layout of to_matrix()).
 ///
@@ -212,6 +220,15 @@ template <class T>
 template <class T>
 [[nodiscard]] DualQuaternion<T> from_matrix(const std::array<T, 16>& m) {
     detail::Matrix3<T> block = {m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]};
+    // The rotation does not depend on a positive scale factor: scaled by a power of two (exact)
+    // to entries near 1, the determinant neither overflows nor underflows (float scale 1e13 did,
+    // and gave NaN).
+    T largest = T(0);
+    for (const T e : block) largest = std::fmax(largest, std::fabs(e));
+    if (largest > T(0) && largest <= std::numeric_limits<T>::max()) {
+        const T scale = std::ldexp(T(1), -std::ilogb(largest));
+        for (T& e : block) e *= scale;
+    }
     const bool ok = detail::nearest_rotation(block);
     DUALQUAT_ASSERT(ok,
                     "from_matrix: the 3x3 block is singular, a reflection or not finite: "
@@ -223,6 +240,7 @@ template <class T>
                                      Vector3<T>{m[12], m[13], m[14]});
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat
 
 #endif  // DUALQUAT_CONVERSIONS_HPP

@@ -5,7 +5,7 @@
 /// @brief `DualQuaternion<T>` and its algebra: products, the three conjugates, the dual-number
 /// norm, normalization and the inverse.
 ///
-/// Reference: MATH.md §0 and §2. A unit dual quaternion (|r| = 1, r.d = 0) is a rigid transform;
+/// Reference: docs/math.md §0 and §2. A unit dual quaternion (|r| = 1, r.d = 0) is a rigid transform;
 /// zeta and -zeta are the same transform.
 
 #include <cmath>
@@ -13,8 +13,8 @@
 #include <optional>
 
 #include <dualquat/config.hpp>
-#include <dualquat/detail/fast_math.hpp>
-#include <dualquat/detail/quat_simd.hpp>
+#include <dualquat/detail/quaternion_registers.hpp>
+#include <dualquat/detail/simd.hpp>
 #include <dualquat/quaternion.hpp>
 
 namespace dualquat {
@@ -27,7 +27,7 @@ template <class T>
 struct DualQuaternion {
     Quaternion<T> real, dual;
 
-    [[nodiscard]] static constexpr DualQuaternion identity() noexcept {
+    [[nodiscard]] DUALQUAT_MEMBER static constexpr DualQuaternion identity() noexcept {
         return {Quaternion<T>::identity(), {T(0), T(0), T(0), T(0)}};
     }
 };
@@ -43,6 +43,8 @@ struct DualNumber {
 
 using DualNumberf = DualNumber<float>;
 using DualNumberd = DualNumber<double>;
+
+inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] constexpr bool operator==(const DualNumber<T>& a, const DualNumber<T>& b) noexcept {
@@ -80,26 +82,25 @@ template <class T>
 }
 
 /// @brief Product @f$ \zeta_1\zeta_2 = r_1 r_2 + \varepsilon(r_1 d_2 + d_1 r_2) @f$: the transform
-/// that applies zeta_2 first, then zeta_1.
+/// that applies zeta_2 first, then zeta_1. (The quaternion products: quaternion.hpp's formula,
+/// run on the quaternions in registers at run time, detail/quaternion_registers.hpp.)
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
-                                                    const DualQuaternion<T>& b) noexcept {
-#if DUALQUAT_QUAT_SIMD
-    // In registers at run time (float: 73 instructions against 161 in lanes of one; still
-    // constexpr: the builtin exists wherever the SIMD form is compiled).
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(
+    const DualQuaternion<T>& a, const DualQuaternion<T>& b) noexcept {
+#if DUALQUAT_SIMD
     if (!__builtin_is_constant_evaluated()) {
-        namespace qs = detail::qs;
-        const qs::Quat<T> ar = qs::load(a.real);
-        const qs::Quat<T> br = qs::load(b.real);
-        return {qs::store(qs::product(ar, br)),
-                qs::store(qs::product(ar, qs::load(b.dual)) + qs::product(qs::load(a.dual), br))};
+        using Q = detail::ScalarShape<T>;
+        const Q ar = detail::to_shape<Q>(a.real);
+        const Q br = detail::to_shape<Q>(b.real);
+        return {detail::to_quaternion(detail::product(ar, br)),
+                detail::to_quaternion(detail::product(ar, detail::to_shape<Q>(b.dual)) +
+                                      detail::product(detail::to_shape<Q>(a.dual), br))};
     }
 #endif
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
 
-/// Exact, componentwise (zeta and -zeta compare unequal). Compare poses with a tolerance and up
-/// to sign yourself; see the tests' approx_pose for one way.
+/// Exact, componentwise (zeta and -zeta compare unequal).
 template <class T>
 [[nodiscard]] constexpr bool operator==(const DualQuaternion<T>& a,
                                         const DualQuaternion<T>& b) noexcept {
@@ -165,7 +166,10 @@ template <class T>
            std::fabs(dot(a.real, a.dual)) <= tolerance * scale;
 }
 
+}  // namespace DUALQUAT_ABI
+
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] bool is_finite(const Quaternion<T>& q) noexcept {
@@ -178,11 +182,48 @@ template <class T>
     return {{nan, nan, nan, nan}, {nan, nan, nan, nan}};
 }
 
-// |r|^2 is safe to form and invert in this range.
-template <class T>
-[[nodiscard]] constexpr bool squared_norm_in_safe_range(T n2) noexcept {
-    return n2 >= std::numeric_limits<T>::min() * T(16) &&
-           n2 <= std::numeric_limits<T>::max() / T(16);
+/// |r|^2 is safe to form and invert in this range (any lane type: a mask).
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE auto squared_norm_in_safe_range(const V& n2) noexcept {
+    using T = simd::value_t<V>;
+    return simd::mask_and(n2 >= std::numeric_limits<T>::min() * T(16),
+                          n2 <= std::numeric_limits<T>::max() / T(16));
+}
+
+/// A dual quaternion as two quaternion shapes (quaternion.hpp: one pose in registers, or one
+/// pose per SIMD lane).
+template <class Q>
+struct Pose {
+    Q r, d;
+};
+
+/// The result of normalize_kernel and the lanes it does not cover.
+template <class Q>
+struct Normalized {
+    Q r, d;
+    simd::mask_t<shape_lanes_t<Q>> outside;  // |r|^2 outside the safe range (or NaN)
+};
+
+/// The projection of normalize(), docs/math.md §2: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
+/// square root and two divisions, independent of each other.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE Normalized<Q> normalize_kernel(const Q& r, Q d) noexcept {
+    using S = shape_scalar_t<Q>;
+    using L = shape_lanes_t<Q>;
+    using T = simd::value_t<L>;
+    const S n2 = dot4(r, r);
+    const S inv = from_lanes<Q>(simd::splat<L>(T(1))) / shape_sqrt(n2);
+    const S k = dot4(r, d) / n2;  // the component of d along r, removed
+    d = d - k * r;
+    // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
+    // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
+    // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to
+    // eps^2 |k| |r|, in the lanes that need it (where the flag is 0, d - 0 r is d exactly).
+    const auto large = simd::abs(to_lanes<Q>(k)) > T(64);
+    if (simd::any(large)) {
+        d = d - (from_lanes<Q>(simd::flag<L>(large)) * (dot4(r, d) / n2)) * r;
+    }
+    return {inv * r, inv * d, simd::mask_not(squared_norm_in_safe_range(to_lanes<Q>(n2)))};
 }
 
 // The projection of normalize() for r != 0, when |r|^2 is outside the safe range (|r| below
@@ -197,45 +238,29 @@ template <class T>
     // Division, not (1 / m) *: the reciprocal overflows for subnormal m.
     const DualQuaternion<T> z = {{r.w / m, r.x / m, r.y / m, r.z / m},
                                  {a.dual.w / m, a.dual.x / m, a.dual.y / m, a.dual.z / m}};
-    const T n2 = dot(z.real, z.real);
-    const T inv = T(1) / std::sqrt(n2);
-    const T k = dot(z.real, z.dual) * (inv * inv);
-    const Quaternion<T> d = z.dual - k * z.real;
-    return {inv * z.real, inv * (d - (dot(z.real, d) * (inv * inv)) * z.real)};
+    const Normalized<Quaternion<T>> n = normalize_kernel(z.real, z.dual);
+    return {n.r, n.d};
 }
 
-// The projection of normalize() for r != 0: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
-// square root and two divisions, independent of each other (one division and two products
-// measured 6 % slower in double: a longer chain).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(qs::Quat<T> r,
-                                                                  qs::Quat<T> d) noexcept {
-    const qs::Scalar<T> n2 = qs::dot(r, r);
-    if (!squared_norm_in_safe_range(qs::value(n2))) {
-        return normalize_rescaled(DualQuaternion<T>{qs::store(r), qs::store(d)});
-    }
-    const qs::Scalar<T> inv = qs::splat(T(1)) / qs::sqrt(n2);
-    const qs::Scalar<T> k = qs::dot(r, d) / n2;  // the component of d along r, removed
-    d = d - k * r;
-    // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
-    // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
-    // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to
-    // eps^2 |k| |r|. (A branch, taken for such data only: the pass costs 50 % of a DLB.)
-    if (std::fabs(qs::value(k)) > T(64)) {
-        d = d - (qs::dot(r, d) / n2) * r;
-    }
-    return {qs::store(inv * r), qs::store(inv * d)};
-}
+/// normalize() for r != 0, in the scalar shape.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> normalize_nonzero(
     const DualQuaternion<T>& a) noexcept {
-    return normalize_nonzero(qs::load(a.real), qs::load(a.dual));
+    using Q = ScalarShape<T>;
+    const Normalized<Q> n = normalize_kernel(to_shape<Q>(a.real), to_shape<Q>(a.dual));
+    if (n.outside) {
+        return normalize_rescaled(a);
+    }
+    return {to_quaternion(n.r), to_quaternion(n.d)};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
 
+inline namespace DUALQUAT_ABI {
+
 /// @brief Projects any zeta with r != 0 onto the unit dual quaternions (division by the
-/// dual-number norm, MATH.md §2):
+/// dual-number norm, docs/math.md §2):
 /// @f[ \operatorname{normalize}(\zeta) = \frac{r}{|r|} + \varepsilon\Big(\frac{d}{|r|} - r\,\frac{r\cdot d}{|r|^3}\Big) @f]
 /// Afterwards |r| = 1 and r.d = 0, and the transform is the one that dividing by |r| alone would
 /// give (the part of d along r carries no transform). Unlike GLM's normalize, the result is
@@ -300,6 +325,8 @@ template <class T>
     const Quaternion<T> ri = (T(1) / n2) * conjugate(a.real);
     return {ri, -(ri * a.dual * ri)};
 }
+
+}  // namespace DUALQUAT_ABI
 
 }  // namespace dualquat
 

@@ -83,6 +83,7 @@
 #endif
 
 namespace dualquat {
+inline namespace DUALQUAT_ABI {
 
 // ---- GLM -> dualquat
 
@@ -236,6 +237,7 @@ template <class T, glm::qualifier Q, glm::qualifier P>
     return to_glm<T, P>(dualquat::transform_vector(from_glm(unit_dq), from_glm(v)));
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat
 
 #endif  // DUALQUAT_GLM_HPP

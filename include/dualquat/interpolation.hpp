@@ -3,7 +3,7 @@
 
 /// @file
 /// @brief The four interpolators of Kenwright's "Dual-Quaternion Interpolation" (SEP, DLB,
-/// ScLERP, KenLERP) and the quaternion SLERP they share, as corrected in MATH.md §5.
+/// ScLERP, KenLERP) and the quaternion SLERP they share, as corrected in docs/math.md §5.
 ///
 /// Common rules:
 /// - shortest path: if r_A . r_B < 0, B is replaced by -B (the same pose); when the dot is exactly
@@ -21,37 +21,25 @@
 /// | kenlerp | exact | only for beta = 1 | yes | only for beta = 1 | sclerp + a blend |
 
 #include <dualquat/config.hpp>
-#include <dualquat/conversions.hpp>
-#include <dualquat/detail/fast_math.hpp>
+#include <dualquat/detail/quaternion_registers.hpp>
 #include <dualquat/detail/series.hpp>
+#include <dualquat/detail/simd.hpp>
 #include <dualquat/dual_quaternion.hpp>
-#include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
-#include <dualquat/vector3.hpp>
 
 namespace dualquat {
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
-/// The shortest-path rule as a factor: -1 when r_A . r_B < 0, else +1 (0 and NaN keep B).
-template <class T>
-[[nodiscard]] constexpr T shortest_path_sign(T dot_ab) noexcept {
-    return dot_ab < T(0) ? T(-1) : T(1);
-}
-
-/// A pose in SIMD registers (detail/quat_simd.hpp).
-template <class T>
-struct PoseRegs {
-    qs::Quat<T> r, d;
-};
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE PoseRegs<T> load(const DualQuaternion<T>& z) noexcept {
-    return {qs::load(z.real), qs::load(z.dual)};
-}
+// The kernels of the interpolators, written once over a quaternion shape Q (quaternion.hpp): the
+// scalar functions below run them on one pose in registers, the batch functions (batch.hpp) on
+// one pose per SIMD lane. S is the shape's scalar, L its lane type (T, or a pack), t an L.
 
 /// The power of the relative motion, applied to A, without forming X = A* B or the product
-/// A X^tau. For unit A and B, with w = r_A . r_B = X.real.w and w_d = r_A . d_B + d_A . r_B =
-/// X.dual.w, the products collapse (r_A r_A* = 1 and r_A d_A* + d_A r_A* = 2 r_A . d_A = 0):
+/// A X^tau (docs/math.md §5.3). For unit A and B, with w = r_A . r_B = X.real.w and
+/// w_d = r_A . d_B + d_A . r_B = X.dual.w, the products collapse (r_A r_A* = 1 and
+/// r_A d_A* + d_A r_A* = 2 r_A . d_A = 0):
 ///   Q1 = r_B - w r_A                      = r_A (0, v_X),          |Q1| = |v_X| = s,
 ///   Q2 = d_B - w d_A + (tau - 1) w_d r_A  = r_A (tau w_dX, v_dX) + d_A (0, v_X).
 /// The shortest-path sign sg folds into the scalars ((sg X)^tau has the scalar |w| and the same
@@ -59,113 +47,142 @@ template <class T>
 ///   A (sg X)^tau = (c r_A + S Q1) + eps (c d_A + S Q2 - g Q1),
 ///   c = cos(tau phi), S = sg sin(tau phi) / s, g = G(|w|) w_d, phi = atan2(s, |w|).
 /// In three stages: screw_prepare (w, Q1, s, w_d), screw_scalars (c, S, g: atan2, sincos and the
-/// series), screw_step (the rest). The scalar functions run them in a row (Q1, Q2 and the rest
-/// are computed while atan2 and sincos run); the batch functions run each stage over a block of
-/// elements, the second one in SIMD lanes (batch.hpp).
-template <class T>
+/// series, series.hpp), and the kernel's finish (the rest).
+template <class Q>
 struct ScrewPrep {
-    qs::Scalar<T> w;
-    qs::Quat<T> q1;
-    T s, wd;  // |Q1|; w_d (0 without the dual part)
+    shape_scalar_t<Q> w;
+    Q q1;
+    shape_lanes_t<Q> s, wd;  // |Q1|; w_d (0 without the dual part)
 };
 
-template <bool WithDual, class T>
-[[nodiscard]] DUALQUAT_INLINE ScrewPrep<T> screw_prepare(const PoseRegs<T>& a,
-                                                         const PoseRegs<T>& b) noexcept {
-    const qs::Scalar<T> w = qs::dot(a.r, b.r);
-    const qs::Quat<T> q1 = b.r - w * a.r;
-    return {w, q1, qs::value(qs::sqrt(qs::dot(q1, q1))),
-            WithDual ? qs::value(qs::dot2(a.r, b.d, a.d, b.r)) : T(0)};
+/// Q1 = r_B - w r_A, w = r_A . r_B.
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Q screw_q1(const Pose<Q>& a, const Pose<Q>& b,
+                                         const shape_scalar_t<Q>& w, const L& t) noexcept {
+    using T = simd::value_t<L>;
+    // r_B - w r_A is r_A (0, v_X) for a unit r_A. A unit defect e = 1 - |r_A|^2 (inside the
+    // precondition's tolerance) leaves w e r_A in it: a component along r_A that the power
+    // multiplies by about tau. For t in [0, 1] it pulls the result's norm between |r_A| and
+    // |r_B| (a defect shrinks call after call); extrapolating, it grows with |t| (float
+    // slerp(r, r, 1e4) was 1.2e-3 off the unit sphere). Beyond |t| = 2 the factor
+    // 1 + e = 2 - |r_A|^2 removes it to first order, so the output keeps the input's defect.
+    const auto far = simd::abs(t) > T(2);
+    if (simd::any(far)) {
+        const shape_scalar_t<Q> e =
+            from_lanes<Q>(simd::flag<L>(far)) * (from_lanes<Q>(simd::splat<L>(T(1))) - dot4(a.r, a.r));
+        return b.r - (w + w * e) * a.r;
+    }
+    return b.r - w * a.r;
 }
 
-/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the lanes
-/// x, y, z: 1/2 t is the vector part of d r* (MATH.md §1).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> half_chord(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                     T t) noexcept {
-    return qs::splat(T(1) - t) * qs::half_translation(a.r, a.d) +
-           qs::splat(t) * qs::half_translation(b.r, b.d);
+template <bool WithDual, class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE ScrewPrep<Q> screw_prepare(const Pose<Q>& a, const Pose<Q>& b,
+                                                         const L& t) noexcept {
+    using T = simd::value_t<L>;
+    const shape_scalar_t<Q> w = dot4(a.r, b.r);
+    const Q q1 = screw_q1(a, b, w, t);
+    return {w, q1, to_lanes<Q>(shape_sqrt(dot4(q1, q1))),
+            WithDual ? to_lanes<Q>(dot4_sum(a.r, b.d, a.d, b.r)) : simd::splat<L>(T(0))};
 }
 
-/// c, S, g of the power, the shortest-path sign folded into S.
-template <bool WithDual, class T>
-[[nodiscard]] DUALQUAT_INLINE PowerScalars<T> screw_scalars(const ScrewPrep<T>& p, T t) noexcept {
-    const T w = qs::value(p.w);
-    PowerScalars<T> k = power_scalars<WithDual>(p.s, std::fabs(w), p.wd, t);
-    k.S = shortest_path_sign(w) * k.S;
+/// c, S, g of the power, the shortest-path sign folded into S: B is replaced by -B where
+/// r_A . r_B < 0 (0 and NaN keep B).
+template <bool WithDual, class Q, class L = shape_lanes_t<Q>>
+[[nodiscard]] DUALQUAT_INLINE PowerScalars<L> screw_scalars(const ScrewPrep<Q>& p,
+                                                            const L& t) noexcept {
+    const L w = to_lanes<Q>(p.w);
+    PowerScalars<L> k = power_scalars<WithDual>(p.s, simd::abs(w), p.wd, t);
+    k.S = simd::negate_where(w < simd::value_t<L>(0), k.S);
     return k;
 }
 
-template <class T>
-struct ScrewStep {
-    qs::Quat<T> real, q1, q2;  // the rotation of the result; Q1; Q2 (when asked for)
-    qs::Scalar<T> c, S, g;
-};
-
-template <bool WithDual, class T>
-[[nodiscard]] DUALQUAT_INLINE ScrewStep<T> screw_step(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                      const ScrewPrep<T>& p,
-                                                      const PowerScalars<T>& k, T t) noexcept {
-    const qs::Scalar<T> c = qs::splat(k.c);
-    const qs::Scalar<T> S = qs::splat(k.S);
-    ScrewStep<T> step{c * a.r + S * p.q1, p.q1, {}, c, S, qs::splat(k.g)};
-    if constexpr (WithDual) {
-        step.q2 = b.d - p.w * a.d + qs::splat((t - T(1)) * p.wd) * a.r;
-    }
-    return step;
+/// The rotation of the result, c r_A + S Q1.
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Q screw_real(const Pose<Q>& a, const ScrewPrep<Q>& p,
+                                           const PowerScalars<L>& k) noexcept {
+    return from_lanes<Q>(k.c) * a.r + from_lanes<Q>(k.S) * p.q1;
 }
 
-/// The dual part of A (sg X)^tau from a screw_step<true>: c d_A + S Q2 - g Q1.
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE qs::Quat<T> screw_dual(const PoseRegs<T>& a,
-                                                     const ScrewStep<T>& step) noexcept {
-    return step.c * a.d + step.S * step.q2 - step.g * step.q1;
+/// The dual part of the result, c d_A + S Q2 - g Q1.
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Q screw_dual(const Pose<Q>& a, const Pose<Q>& b,
+                                           const ScrewPrep<Q>& p, const PowerScalars<L>& k,
+                                           const L& t) noexcept {
+    using T = simd::value_t<L>;
+    const Q q2 = b.d - p.w * a.d + from_lanes<Q>((t - T(1)) * p.wd) * a.r;
+    return (from_lanes<Q>(k.c) * a.d + from_lanes<Q>(k.S) * q2) - from_lanes<Q>(k.g) * p.q1;
 }
 
-/// The interpolators that raise the relative motion to a power, as their last stage
-/// (finish: from the prepared values and c, S, g to the result), whether they need w_d, and what
-/// else they form from the inputs alone (early: SEP's chord), before the transcendental stage:
-/// x86 GCC does not reorder before register allocation, and the chord's one quaternion live
-/// across the chain instead of both dual parts made SEP 14 % (float) and 16 % (double) faster.
+/// d without its component along r, in the lanes of `where` (elsewhere d exactly).
+template <class Q, class M>
+[[nodiscard]] DUALQUAT_INLINE Q remove_along(const Q& r, const Q& d, const M& where) noexcept {
+    using L = shape_lanes_t<Q>;
+    return d - (from_lanes<Q>(simd::flag<L>(where)) * (dot4(r, d) / dot4(r, r))) * r;
+}
+
+/// Extrapolation multiplies the rounding of the inputs' r . d by about |t| (a float sclerp of
+/// two poses 1 apart at t = 1e4: r . d = 6e-4 relative, rejected by the next call's
+/// precondition). Beyond |t| = 2 the component along r, which carries no transform
+/// (docs/math.md §2), is removed.
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Q without_extrapolation_drift(const Q& r, const Q& d,
+                                                            const L& t) noexcept {
+    const auto far = simd::abs(t) > simd::value_t<L>(2);
+    return simd::any(far) ? remove_along(r, d, far) : d;
+}
+
+/// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the
+/// components x, y, z: 1/2 t is the vector part of d r* (docs/math.md §1).
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Q half_chord(const Pose<Q>& a, const Pose<Q>& b,
+                                           const L& t) noexcept {
+    using T = simd::value_t<L>;
+    return from_lanes<Q>(T(1) - t) * half_translation(a.r, a.d) +
+           from_lanes<Q>(t) * half_translation(b.r, b.d);
+}
+
+/// The interpolators that raise the relative motion to a power: whether they need w_d, what they
+/// form from the inputs alone before the transcendental stage (early: SEP's chord; the scalar
+/// compilers do not move it there themselves, and the one quaternion live across the chain
+/// instead of both dual parts is the faster), and finish: from the prepared values and c, S, g
+/// to the result.
 struct NoEarly {};
 struct SclerpKernel {
     static constexpr bool with_dual = true;
-    template <class T>
-    [[nodiscard]] DUALQUAT_INLINE NoEarly early(const PoseRegs<T>&, const PoseRegs<T>&,
-                                                T) const noexcept {
+    template <class Q, class L>
+    [[nodiscard]] DUALQUAT_INLINE NoEarly early(const Pose<Q>&, const Pose<Q>&,
+                                                const L&) const noexcept {
         return {};
     }
-    template <class T>
-    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
-                                                           const PoseRegs<T>& b,
-                                                           const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k, T t,
-                                                           NoEarly) const noexcept {
-        const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
-        return {qs::store(step.real), qs::store(screw_dual(a, step))};
+    /// ScLERP, docs/math.md §5.3: A (A* B')^t.
+    template <class Q, class L>
+    [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
+                                                 const ScrewPrep<Q>& p, const PowerScalars<L>& k,
+                                                 const L& t, NoEarly) const noexcept {
+        const Q real = screw_real(a, p, k);
+        return {real, without_extrapolation_drift(real, screw_dual(a, b, p, k, t), t)};
     }
 };
 
 /// early() of the kernels that blend the chord: half_chord.
 struct ChordEarly {
-    template <class T>
-    [[nodiscard]] DUALQUAT_INLINE qs::Quat<T> early(const PoseRegs<T>& a, const PoseRegs<T>& b,
-                                                    T t) const noexcept {
+    template <class Q, class L>
+    [[nodiscard]] DUALQUAT_INLINE Q early(const Pose<Q>& a, const Pose<Q>& b,
+                                          const L& t) const noexcept {
         return half_chord(a, b, t);
     }
 };
 
 struct SeplerpKernel : ChordEarly {
     static constexpr bool with_dual = false;
-    template <class T>
-    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
-                                                           const PoseRegs<T>& b,
-                                                           const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k, T t,
-                                                           const qs::Quat<T>& h) const noexcept {
-        const ScrewStep<T> step = screw_step<false>(a, b, p, k, t);
-        // 1/2 t r with the rotation of the result (d = 1/2 t r).
-        return {qs::store(step.real), qs::store(qs::pure_times(h, step.real))};
+    /// SEP, docs/math.md §5.1: the rotation of ScLERP, the chord's translation h = 1/2 t:
+    /// d = (0, h) r.
+    template <class Q, class L>
+    [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>&,
+                                                 const ScrewPrep<Q>& p, const PowerScalars<L>& k,
+                                                 const L&, const Q& h) const noexcept {
+        const Q real = screw_real(a, p, k);
+        return {real, pure_times(h, real)};
     }
 };
 
@@ -173,57 +190,82 @@ template <class T>
 struct KenlerpKernel : ChordEarly {
     static constexpr bool with_dual = true;
     T beta;
-    [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> finish(const PoseRegs<T>& a,
-                                                           const PoseRegs<T>& b,
-                                                           const ScrewPrep<T>& p,
-                                                           const PowerScalars<T>& k, T t,
-                                                           const qs::Quat<T>& h) const noexcept {
-        const ScrewStep<T> step = screw_step<true>(a, b, p, k, t);
-        // The rotation is shared, so the dual parts blend like the translations:
-        // 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r + beta d_ScLERP.
-        const qs::Quat<T> d_screw = screw_dual(a, step);
-        const qs::Quat<T> d_chord = qs::pure_times(h, step.real);
+    /// KenLERP, docs/math.md §5.4. The rotation is shared, so the dual parts blend like the
+    /// translations: 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r +
+    /// beta d_ScLERP.
+    template <class Q, class L>
+    [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
+                                                 const ScrewPrep<Q>& p, const PowerScalars<L>& k,
+                                                 const L& t, const Q& h) const noexcept {
+        const Q real = screw_real(a, p, k);
+        const Q d_screw = screw_dual(a, b, p, k, t);
+        const Q d_chord = pure_times(h, real);
         // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
-        // weight below 1, and beta > 1 would amplify it call after call (a = kenlerp(a, b, t, 2)
-        // repeated drifted off the unit manifold by x1.6 a call). Its part along r carries no
-        // transform (MATH.md §2): remove it.
-        const qs::Scalar<T> screw_weight = qs::splat(beta);
-        const qs::Scalar<T> drift = screw_weight * qs::dot(step.real, d_screw);
-        return {qs::store(step.real), qs::store(qs::splat(T(1) - beta) * d_chord +
-                                                screw_weight * d_screw - drift * step.real)};
+        // weight below 1, and beta > 1 would amplify it call after call: its part along r
+        // carries no transform (docs/math.md §2) and is removed.
+        const shape_scalar_t<Q> screw_weight = from_lanes<Q>(simd::splat<L>(beta));
+        const shape_scalar_t<Q> drift = screw_weight * dot4(real, d_screw);
+        const shape_scalar_t<Q> chord_weight = from_lanes<Q>(simd::splat<L>(T(1) - beta));
+        return {real, (chord_weight * d_chord + screw_weight * d_screw) - drift * real};
     }
 };
 
-/// dlb() without its precondition check.
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> dlb_kernel(const DualQuaternion<T>& a,
-                                                           const DualQuaternion<T>& b,
-                                                           T t) noexcept {
-    const PoseRegs<T> ra = load(a);
-    const PoseRegs<T> rb = load(b);
-    const qs::Scalar<T> ta = qs::splat(T(1) - t);
-    const qs::Scalar<T> tb = qs::splat(shortest_path_sign(qs::value(qs::dot(ra.r, rb.r))) * t);
-    return normalize_nonzero(ta * ra.r + tb * rb.r, ta * ra.d + tb * rb.d);
+/// DLB, docs/math.md §5.2: normalize((1 - t) A + t B'), B' = -B where r_A . r_B < 0.
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Normalized<Q> dlb_kernel(const Pose<Q>& a, const Pose<Q>& b,
+                                                       const L& t) noexcept {
+    using T = simd::value_t<L>;
+    const L w = to_lanes<Q>(dot4(a.r, b.r));
+    const shape_scalar_t<Q> ta = from_lanes<Q>(T(1) - t);
+    const shape_scalar_t<Q> tb = from_lanes<Q>(simd::negate_where(w < T(0), t));
+    return normalize_kernel(ta * a.r + tb * b.r, ta * a.d + tb * b.d);
 }
 
-/// The three stages in a row, for one pair.
+/// A pose in the scalar shape, and back.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Pose<ScalarShape<T>> scalar_pose(const DualQuaternion<T>& z) noexcept {
+    return {to_shape<ScalarShape<T>>(z.real), to_shape<ScalarShape<T>>(z.dual)};
+}
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE auto to_dual_quaternion(const Pose<Q>& z) noexcept {
+    return DualQuaternion<decltype(to_quaternion(z.r).w)>{to_quaternion(z.r), to_quaternion(z.d)};
+}
+
+/// The three stages in a row, for one pair in the scalar shape.
 template <class Kernel, class T>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> screw_interpolate(const Kernel& kernel,
                                                                   const DualQuaternion<T>& a,
                                                                   const DualQuaternion<T>& b,
                                                                   T t) noexcept {
-    const PoseRegs<T> ra = load(a);
-    const PoseRegs<T> rb = load(b);
-    const ScrewPrep<T> p = screw_prepare<Kernel::with_dual>(ra, rb);
-    const auto e = kernel.early(ra, rb, t);
-    return kernel.finish(ra, rb, p, screw_scalars<Kernel::with_dual>(p, t), t, e);
+    const auto pa = scalar_pose(a);
+    const auto pb = scalar_pose(b);
+    const auto p = screw_prepare<Kernel::with_dual>(pa, pb, t);
+    const auto e = kernel.early(pa, pb, t);
+    return to_dual_quaternion(kernel.finish(pa, pb, p, screw_scalars<Kernel::with_dual>(p, t), t, e));
 }
 
+/// dlb() without its precondition check.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> dlb_scalar(const DualQuaternion<T>& a,
+                                                           const DualQuaternion<T>& b,
+                                                           T t) noexcept {
+    const auto n = dlb_kernel(scalar_pose(a), scalar_pose(b), t);
+    if (n.outside) {
+        // |r|^2 outside the safe range: only for inputs far off the unit set.
+        const T tb = dot(a.real, b.real) < T(0) ? -t : t;
+        return normalize_rescaled((T(1) - t) * a + tb * b);
+    }
+    return {to_quaternion(n.r), to_quaternion(n.d)};
+}
+
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief Spherical linear interpolation of unit quaternions along the shortest arc:
 /// @f[ \mathrm{SLERP}(q_0, q_1, t) = q_0\,(q_0^* q_1')^t,\qquad q_1' = \pm q_1,\ q_0\cdot q_1' \ge 0 @f]
-/// (Shoemake 1985), the power by atan2 and the S of MATH.md 4.2: no acos, no division by
+/// (Shoemake 1985), the power by atan2 and the S of docs/math.md 4.2: no acos, no division by
 /// sin(angle), exact for equal inputs and for t = 0.
 /// @pre q0, q1 unit.
 template <class T>
@@ -231,12 +273,12 @@ template <class T>
     DUALQUAT_ASSERT(std::fabs(dot(q0, q0) - T(1)) <= Tolerance<T>::unit() &&
                         std::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
                     "slerp: the quaternions must be unit; normalize() them");
-    // q0 (q0* q1')^t = c q0 + S (q1 - w q0): detail::screw_step with the dual parts left out.
-    const detail::PoseRegs<T> a = {detail::qs::load(q0), {}};
-    const detail::PoseRegs<T> b = {detail::qs::load(q1), {}};
-    const detail::ScrewPrep<T> p = detail::screw_prepare<false>(a, b);
-    const detail::PowerScalars<T> k = detail::screw_scalars<false>(p, T(t));
-    return detail::qs::store(detail::screw_step<false>(a, b, p, k, T(t)).real);
+    // q0 (q0* q1')^t = c q0 + S (q1 - w q0): the rotation of ScLERP, without the dual parts.
+    using Q = detail::ScalarShape<T>;
+    const detail::Pose<Q> a = {detail::to_shape<Q>(q0), {}};
+    const detail::Pose<Q> b = {detail::to_shape<Q>(q1), {}};
+    const detail::ScrewPrep<Q> p = detail::screw_prepare<false>(a, b, T(t));
+    return detail::to_quaternion(detail::screw_real(a, p, detail::screw_scalars<false>(p, T(t))));
 }
 
 /// @brief SEP: the translation interpolated linearly, the rotation by SLERP, then recombined
@@ -266,7 +308,7 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                     scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb: inputs must be unit; normalize() them");
-    return detail::dlb_kernel(a, b, T(t));
+    return detail::dlb_scalar(a, b, T(t));
 }
 
 /// @brief ScLERP, screw linear interpolation (Kavan et al., "Dual quaternions for rigid
@@ -282,8 +324,9 @@ template <class T>
 /// @note The result's r . d carries the rounding of the inputs' translations, about
 /// eps max(|t_A|, |t_B|), and is_unit() weighs it against the result's own translation: from
 /// far poses to one near the origin in float (max |t| above ~700) a debug build's precondition
-/// check on the next call may reject it; normalize() such a result first. (Removing it always
-/// costs 12-25 % of a sclerp; dlb, kenlerp and seplerp do not have this limit.)
+/// check on the next call may reject it; normalize() such a result first. (Removing it for every
+/// t would cost a projection per call; it is removed for |t| > 2, where extrapolation amplifies
+/// it.)
 template <class T>
 [[nodiscard]] DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                        scalar_t<T> t) {
@@ -292,7 +335,7 @@ template <class T>
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
-/// describes it (its Eq. (6) as printed gives ScLERP at beta = 0: ERRATA E6, E7), MATH.md 5.4:
+/// describes it (its Eq. (6) as printed gives ScLERP at beta = 0: ERRATA E6, E7), docs/math.md 5.4:
 /// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - \beta)\,\vec t_{SEP}(t) + \beta\,\vec t_{ScLERP}(t),\quad \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f]
 /// beta = 0 is SEP (decoupled), beta = 1 is ScLERP (coupled); beta in (0, 1) runs between the
 /// chord and the helical arc, beta > 1 pushes the path beyond the arc (the sideways bulge is beta
@@ -307,6 +350,8 @@ template <class T>
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp: inputs must be unit; normalize() them");
     return detail::screw_interpolate(detail::KenlerpKernel<T>{{}, beta}, a, b, T(t));
 }
+
+}  // namespace DUALQUAT_ABI
 
 }  // namespace dualquat
 

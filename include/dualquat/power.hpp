@@ -3,7 +3,7 @@
 
 /// @file
 /// @brief Power, exponential and logarithm of dual quaternions, without the screw axis
-/// (MATH.md §4).
+/// (docs/math.md §4).
 ///
 /// The screw form (K(13): zeta^tau has parameters (tau theta, tau d, l, m)) is exact but needs
 /// the axis, which does not exist for a pure translation and runs off to infinity near one.
@@ -23,9 +23,10 @@
 namespace dualquat {
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 /// X^tau for a unit X with X.real.w >= 0 (the case of every interpolator: the sign rule makes
-/// the relative motion canonical). MATH.md 4.2:
+/// the relative motion canonical). docs/math.md 4.2:
 /// @f[ X^\tau = (\cos\tau\varphi,\; S\,\vec v) + \varepsilon\,(\tau S\,w_d,\; S\,\vec v_d - G\,w_d\,\vec v) @f]
 template <class T>
 [[nodiscard]] DualQuaternion<T> pow_nonnegative(const DualQuaternion<T>& x, T tau) noexcept {
@@ -35,11 +36,12 @@ template <class T>
     const PowerScalars<T> k = power_scalars<true>(s, x.real.w, x.dual.w, tau);
     const Vector3<T> rv = k.S * v;
     const Vector3<T> dv = k.S * vd - k.g * v;
-    return {{k.c, rv.x, rv.y, rv.z}, {tau * k.S * x.dual.w, dv.x, dv.y, dv.z}};
+    // (S w_d) tau, not tau S w_d: for huge tau, S ~ tau and tau S overflows where w_d = 0.
+    return {{k.c, rv.x, rv.y, rv.z}, {(k.S * x.dual.w) * tau, dv.x, dv.y, dv.z}};
 }
 
 /// The screw convention for r = -1 exactly (a full turn, v = 0): the axis is the translation's
-/// direction, or z for r = -1 with t = 0 (MATH.md §3). zeta^tau = screw (2 pi tau, tau |t|, l, 0).
+/// direction, or z for r = -1 with t = 0 (docs/math.md §3). zeta^tau = screw (2 pi tau, tau |t|, l, 0).
 /// Only the direction of the result's rotation depends on the choice, and only for non-integer
 /// tau: a half of a full turn about an unknown axis has no other answer.
 template <class T>
@@ -50,7 +52,7 @@ template <class T>
     return unit_direction(t).unit;
 }
 
-/// zeta^tau for a unit zeta with w < 0 (angle in (pi, 2 pi]): MATH.md §7 item 8. With the
+/// zeta^tau for a unit zeta with w < 0 (angle in (pi, 2 pi]): docs/math.md §7 item 8. With the
 /// complement delta = pi - phi = atan2(s, -w), accurate where phi is close to pi, and
 /// tau = k + f (k the nearest integer), tau phi = k pi + (f pi - tau delta): only the small
 /// remainder enters sin and cos, so integer powers of a near-full turn keep their digits.
@@ -81,31 +83,41 @@ template <class T>
     const SinCos<T> trig = sincos(f * pi<T> - tau * delta);
     const T c = sign * trig.cos;
     const T sn = sign * trig.sin;
-    T S;
-    Vector3<T> gv{};  // g v
+    // S v, S v_d, S w_d and g v.
+    Vector3<T> sv;
+    Vector3<T> svd;
+    T swd;
+    Vector3<T> gv;
     const T x = std::fmax(T(1), std::fabs(tau)) * delta;
     if (f == T(0) && x < SeriesThreshold<T>::cancelling()) {
         // Integer tau near a full turn: S = -sign S0(delta), G = sign G0(delta) with the
-        // w >= 0 series of S and G in delta (exact identity, derived in MATH.md §7 item 8).
+        // w >= 0 series of S and G in delta (exact identity, derived in docs/math.md §7 item 8).
         // power_scalars(s, -w, ...) evaluates S0(delta) and G0(delta) w_d (as cos delta = -w).
         const PowerScalars<T> k0 = power_scalars<true>(s, -w, wd, tau);
-        S = -sign * k0.S;
+        const T S = -sign * k0.S;
+        sv = S * v;
+        svd = S * vd;
+        swd = S * wd;
         gv = (sign * k0.g) * v;
     } else {
-        const T inv_s = T(1) / s;
-        S = sn * inv_s;
-        // g v = ((tau c s - sn w) / s) (w_d / s) l with l = v / s: g alone (~ 1 / s^3)
-        // overflows for tiny s where g v is representable.
-        gv = ((tau * c * s - sn * w) * inv_s * (wd * inv_s)) * dir.unit;
+        // S = sn / s overflows for a subnormal s (float r = (-1, 1e-40, 0, 0)) where S v is
+        // representable: with l = v / s, S v = sn l, S v_d = sn (v_d / s), and
+        // g v = ((tau c s - sn w) (w_d / s) / s) l; divisions, not products with 1 / s.
+        sv = sn * dir.unit;
+        svd = sn * Vector3<T>{vd.x / s, vd.y / s, vd.z / s};
+        swd = sn * (wd / s);
+        gv = (((tau * c * s - sn * w) * (wd / s)) / s) * dir.unit;
     }
-    const Vector3<T> rv = S * v;
-    const Vector3<T> dv = S * vd - gv;
-    return {{c, rv.x, rv.y, rv.z}, {tau * S * wd, dv.x, dv.y, dv.z}};
+    const Vector3<T> dv = svd - gv;
+    return {{c, sv.x, sv.y, sv.z}, {swd * tau, dv.x, dv.y, dv.z}};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
 
-/// @brief zeta^e, the power of this exact element (no sign flip), MATH.md 4.2.
+inline namespace DUALQUAT_ABI {
+
+/// @brief zeta^e, the power of this exact element (no sign flip), docs/math.md 4.2.
 ///
 /// For unit zeta with screw parameters (theta, d, l, m), zeta^e has (e theta, e d, l, m): e = 1/2
 /// is half of the motion, e = -1 the inverse, e = 2 the motion twice. zeta and -zeta are the same
@@ -131,7 +143,7 @@ template <class T>
 /// returned as a dual quaternion with zero scalar parts: real = (0, omega), dual = (0, u).
 /// The standard se(3) twist (angular velocity, velocity of the origin) is (2 omega, 2 u).
 ///
-/// Axis-free (MATH.md 4.3): phi = atan2(s, w), omega = (phi / s) v, u = (phi / s) v_d + K w_d v,
+/// Axis-free (docs/math.md 4.3): phi = atan2(s, w), omega = (phi / s) v, u = (phi / s) v_d + K w_d v,
 /// K = (phi w - s) / s^3, with series for small phi.
 /// It is the log of this exact element (no sign flip): exp(log(zeta)) == zeta. For the principal
 /// log (rotation angle <= pi, |omega| <= pi / 2) pass the w >= 0 representative.
@@ -174,18 +186,19 @@ template <class T>
         const detail::Direction<T> dir = detail::unit_direction(v);
         const T s = dir.length;
         const T phi = pi<T> - detail::atan2_first_quadrant(s, -w);
-        const T inv_s = T(1) / s;
-        // With l = v / s: omega = phi l, K w_d v = ((phi w - s) / s) (w_d / s) l. Forming
+        // With l = v / s: omega = phi l, K w_d v = ((phi w - s) (w_d / s) / s) l. Forming
         // K w_d = (phi w - s) w_d / s^3 first overflows for tiny s (float: s ~ 1e-19 with a
-        // translation of 1e5) although the product with v, ~ |t| / s, is representable.
+        // translation of 1e5) although the product with v, ~ |t| / s, is representable; and
+        // 1 / s overflows for a subnormal s: divisions throughout.
         omega = phi * dir.unit;
-        u = (phi * inv_s) * vd + ((phi * w - s) * inv_s * (wd * inv_s)) * dir.unit;
+        u = phi * Vector3<T>{vd.x / s, vd.y / s, vd.z / s} +
+            (((phi * w - s) * (wd / s)) / s) * dir.unit;
     }
     return {{T(0), omega.x, omega.y, omega.z}, {T(0), u.x, u.y, u.z}};
 }
 
 /// @brief The exponential of a dual quaternion. For a pure dual vector omega + eps u (scalar parts
-/// zero, as log() returns) MATH.md 4.4, with phi = |omega|:
+/// zero, as log() returns) docs/math.md 4.4, with phi = |omega|:
 /// @f[ \exp(\vec\omega + \varepsilon\vec u) = (\cos\varphi,\; \operatorname{sinc}\varphi\,\vec\omega) + \varepsilon\big(-\operatorname{sinc}\varphi\,(\vec\omega\cdot\vec u),\; \operatorname{sinc}\varphi\,\vec u + c(\varphi)(\vec\omega\cdot\vec u)\,\vec\omega\big) @f]
 /// c = (cos phi - sinc phi) / phi^2. The exp of any pure dual vector is a unit dual quaternion.
 /// Scalar parts a + eps b (which commute with everything) multiply the result by
@@ -208,6 +221,8 @@ template <class T>
     const T scale = std::exp(a.real.w);
     return {scale * pure.real, scale * (pure.dual + a.dual.w * pure.real)};
 }
+
+}  // namespace DUALQUAT_ABI
 
 }  // namespace dualquat
 

@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <dualquat/config.hpp>
+#include <dualquat/detail/simd.hpp>
 #include <dualquat/vector3.hpp>
 
 namespace dualquat {
@@ -20,13 +22,110 @@ template <class T>
 struct Quaternion {
     T w, x, y, z;
 
-    [[nodiscard]] static constexpr Quaternion identity() noexcept {
+    /// (1, 0, 0, 0): no rotation.
+    [[nodiscard]] DUALQUAT_MEMBER static constexpr Quaternion identity() noexcept {
         return {T(1), T(0), T(0), T(0)};
     }
 };
 
 using Quaternionf = Quaternion<float>;
 using Quaterniond = Quaternion<double>;
+
+namespace detail {
+inline namespace DUALQUAT_ABI {
+
+// The quaternion formulas of the library are written once, over a *quaternion shape* Q: a
+// Quaternion<V> with V a lane type (detail/simd.hpp: one quaternion, or one per SIMD lane), or
+// a quaternion held in SIMD registers (detail/quaternion_registers.hpp). A shape provides
+// q + q, q - q, s * q, and these primitives: mul (the lane-wise product), hsum (the sum of the
+// four components, in every lane), lane<I> (component I as a scalar of the shape), permute<...>
+// (the components reordered) and flip<M> (the components whose bit is set in M negated; bit 0:
+// w). Below: the primitives of Quaternion<V>, then the formulas on any shape.
+
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<V> mul(const Quaternion<V>& a,
+                                                          const Quaternion<V>& b) noexcept {
+    Quaternion<V> m = {a.w * b.w, a.x * b.x, a.y * b.y, a.z * b.z};
+#if defined(__FMA__)
+    // The products of a dot product stay products: fused into the sums below they would round
+    // differently from the register shape's, whose sums are of shuffled products (never fused),
+    // and the dot decides the shortest-path sign.
+    if (!__builtin_is_constant_evaluated()) {
+        simd::opaque(m.w), simd::opaque(m.x), simd::opaque(m.y), simd::opaque(m.z);
+    }
+#endif
+    return m;
+}
+/// The components summed pairwise, (w + y) + (x + z): the order every shape uses, so that the
+/// same dot product rounds alike in registers and in lanes.
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr V hsum(const Quaternion<V>& m) noexcept {
+    return (m.w + m.y) + (m.x + m.z);
+}
+template <int I, class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr V lane(const Quaternion<V>& q) noexcept {
+    if constexpr (I == 0) {
+        return q.w;
+    } else if constexpr (I == 1) {
+        return q.x;
+    } else if constexpr (I == 2) {
+        return q.y;
+    } else {
+        return q.z;
+    }
+}
+template <int I0, int I1, int I2, int I3, class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<V> permute(const Quaternion<V>& q) noexcept {
+    return {lane<I0>(q), lane<I1>(q), lane<I2>(q), lane<I3>(q)};
+}
+template <int M, class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<V> flip(const Quaternion<V>& q) noexcept {
+    return {M & 1 ? -q.w : q.w, M & 2 ? -q.x : q.x, M & 4 ? -q.y : q.y, M & 8 ? -q.z : q.z};
+}
+
+/// a . b = (a_w b_w + a_y b_y) + (a_x b_x + a_z b_z), in every lane.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr auto dot4(const Q& a, const Q& b) noexcept {
+    return hsum(mul(a, b));
+}
+/// a . b + c . d, summed lane-wise first (one horizontal sum).
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr auto dot4_sum(const Q& a, const Q& b, const Q& c,
+                                                      const Q& d) noexcept {
+    return hsum(mul(a, b) + mul(c, d));
+}
+
+/// (0, h) q, with h the components x, y, z of a quaternion (its w is not read): the last three
+/// terms of the Hamilton product below.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Q pure_times(const Q& h, const Q& q) noexcept {
+    return (lane<1>(h) * flip<5>(permute<1, 0, 3, 2>(q)) +
+            lane<2>(h) * flip<9>(permute<2, 3, 0, 1>(q))) +
+           lane<3>(h) * flip<3>(permute<3, 2, 1, 0>(q));
+}
+
+/// The Hamilton product as a sum of signed permutations of q (docs/math.md §0):
+///   p q = p_w q + p_x (-q_x, q_w, -q_z, q_y) + p_y (-q_y, q_z, q_w, -q_x)
+///             + p_z (-q_z, -q_y, q_x, q_w).
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Q product(const Q& p, const Q& q) noexcept {
+    return lane<0>(p) * q + pure_times(p, q);
+}
+
+/// Half the translation of (r, d) in the components x, y, z: the vector part of d r*,
+/// w v_d - w_d v + v x v_d (docs/math.md §1). Component w holds r . d, the unit defect.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Q half_translation(const Q& r, const Q& d) noexcept {
+    // d r* with r* = (w, -v): the product above with q = r*, its sign flips folded in.
+    return ((lane<0>(d) * flip<14>(r) + lane<1>(d) * flip<8>(permute<1, 0, 3, 2>(r))) +
+            lane<2>(d) * flip<2>(permute<2, 3, 0, 1>(r))) +
+           lane<3>(d) * flip<4>(permute<3, 2, 1, 0>(r));
+}
+
+}  // namespace DUALQUAT_ABI
+}  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// The vector part (x, y, z).
 template <class T>
@@ -50,7 +149,8 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> operator*(scalar_t<T> s, const Quaternion<T>& a) noexcept {
-    return {s * a.w, s * a.x, s * a.y, s * a.z};
+    const T k = s;
+    return {k * a.w, k * a.x, k * a.y, k * a.z};
 }
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a, scalar_t<T> s) noexcept {
@@ -63,10 +163,7 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a,
                                                 const Quaternion<T>& b) noexcept {
-    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+    return detail::product(a, b);
 }
 
 /// Exact comparison (q and -q compare unequal: they are different quaternions).
@@ -79,10 +176,11 @@ template <class T>
     return !(a == b);
 }
 
-/// 4-D dot product w_a w_b + v_a . v_b (the cosine of half the relative angle for unit input).
+/// 4-D dot product w_a w_b + v_a . v_b (the cosine of half the relative angle for unit input),
+/// summed as (w_a w_b + y_a y_b) + (x_a x_b + z_a z_b).
 template <class T>
 [[nodiscard]] constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
-    return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    return detail::dot4(a, b);
 }
 
 /// q* = (w, -v). For a unit quaternion it is the inverse.
@@ -133,16 +231,47 @@ template <class T>
     return (T(1) / n2) * conjugate(q);
 }
 
-/// @brief Rotation by `angle` radians about `unit_axis` (right-handed):
-/// @f[ q = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\hat n) @f]
-/// @pre |unit_axis| = 1 (within Tolerance<T>::unit()).
+/// @brief Rotation by `angle` radians about `axis` (right-handed):
+/// @f[ q = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\hat n),\qquad \hat n = \vec n / |\vec n| @f]
+/// The axis need not be unit: it is normalized. The precision is the axis's
+/// (`from_axis_angle(Vector3f{0, 0, 1}, 0.3)` is float); a braced axis takes the angle's
+/// (`from_axis_angle({0, 0, 1}, 0.3f)`).
+/// @param axis the rotation axis, any length but 0
+/// @param angle radians, any value
+/// @return a unit quaternion
+/// @pre axis != 0 and finite. With checks off: all-NaN.
 template <class T>
-[[nodiscard]] Quaternion<T> from_axis_angle(const Vector3<T>& unit_axis, scalar_t<T> angle) {
-    DUALQUAT_ASSERT(std::fabs(dot(unit_axis, unit_axis) - T(1)) <= Tolerance<T>::unit(),
-                    "from_axis_angle: the axis must be a unit vector");
-    const T h = angle / T(2);
+[[nodiscard]] Quaternion<T> from_axis_angle(const Vector3<T>& axis, scalar_t<T> angle) {
+    const T n2 = dot(axis, axis);
+    const bool usable = n2 > T(0) && n2 <= std::numeric_limits<T>::max();
+    DUALQUAT_ASSERT(usable, "from_axis_angle: the axis is zero or not finite");
+    if (!usable) {
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        return {nan, nan, nan, nan};
+    }
+    // A unit axis is used as it is (exactly: no rounding of a division by 1).
+    const Vector3<T> n = std::fabs(n2 - T(1)) <= T(4) * std::numeric_limits<T>::epsilon()
+                             ? axis
+                             : detail::unit_direction(axis).unit;
+    const T h = T(angle) / T(2);
     const T s = std::sin(h);
-    return {std::cos(h), s * unit_axis.x, s * unit_axis.y, s * unit_axis.z};
+    return {std::cos(h), s * n.x, s * n.y, s * n.z};
+}
+/// @brief from_axis_angle() with a braced axis, `from_axis_angle({0, 0, 1}, 0.3f)`: the
+/// precision is the angle's (float or double).
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] Quaternion<T> from_axis_angle(const detail::type_identity_t<T> (&axis)[3], T angle) {
+    return from_axis_angle(Vector3<T>{axis[0], axis[1], axis[2]}, angle);
+}
+
+/// The angle first, as GLM's angleAxis(angle, axis) and Eigen's AngleAxis(angle, axis) take it,
+/// does not compile: from_axis_angle takes (axis, angle), the order of its name.
+template <class S, class T, std::enable_if_t<std::is_arithmetic_v<S>, int> = 0>
+Quaternion<T> from_axis_angle(S, const Vector3<T>&) {
+    static_assert(!std::is_arithmetic_v<S>,
+                  "from_axis_angle takes (axis, angle): the axis first, as in its name "
+                  "(GLM's angleAxis and Eigen's AngleAxis take the angle first)");
+    return {};
 }
 
 /// @brief R(q) v for a unit quaternion, without building a matrix:
@@ -155,6 +284,8 @@ template <class T>
     const Vector3<T> u = cross(q, v) + unit_q.w * v;
     return v + T(2) * cross(q, u);
 }
+
+}  // namespace DUALQUAT_ABI
 
 }  // namespace dualquat
 

@@ -3,7 +3,7 @@
 
 /// @file
 /// @brief Screw parameters (Chasles): a rotation by `angle` about a line and a translation by
-/// `distance` along it (MATH.md §3; Daniilidis, "Hand-eye calibration using dual quaternions",
+/// `distance` along it (docs/math.md §3; Daniilidis, "Hand-eye calibration using dual quaternions",
 /// IJRR 1999).
 
 #include <cmath>
@@ -28,6 +28,8 @@ struct ScrewParameters {
 
 using ScrewParametersf = ScrewParameters<float>;
 using ScrewParametersd = ScrewParameters<double>;
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The unit dual quaternion of a screw (K(10), correct in the article):
 /// @f[ r = (\cos\tfrac\theta2,\; \sin\tfrac\theta2\,\vec l),\qquad d = \big(-\tfrac d2\sin\tfrac\theta2,\; \sin\tfrac\theta2\,\vec m + \tfrac d2\cos\tfrac\theta2\,\vec l\big) @f]
@@ -55,7 +57,7 @@ template <class T>
     return z;
 }
 
-/// @brief The screw parameters of a unit dual quaternion, by the robust route of MATH.md §3
+/// @brief The screw parameters of a unit dual quaternion, by the robust route of docs/math.md §3
 /// (not the article's K(11): its acos loses half the digits near w = 1 and its divisions by
 /// sin(theta/2) are 0/0 for a pure translation, ERRATA E9). With s = |v| and t = translation:
 /// @f[ \theta = 2\operatorname{atan2}(s, w),\quad \vec l = \vec v/s,\quad d = \vec t\cdot\vec l,\quad \vec m = \tfrac12\Big(\vec t\times\vec l + \frac{w}{s}\,(\vec t - d\,\vec l)\Big) @f]
@@ -111,6 +113,7 @@ template <class T>
     return {T(2) * std::atan2(s, w), d, l, m};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat
 
 #endif  // DUALQUAT_SCREW_HPP

@@ -20,6 +20,8 @@ struct Vector3 {
 using Vector3f = Vector3<float>;
 using Vector3d = Vector3<double>;
 
+inline namespace DUALQUAT_ABI {
+
 template <class T>
 [[nodiscard]] constexpr Vector3<T> operator+(const Vector3<T>& a, const Vector3<T>& b) noexcept {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
@@ -71,7 +73,10 @@ template <class T>
     return std::sqrt(dot(a, a));
 }
 
+}  // namespace DUALQUAT_ABI
+
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 /// a / |a| and |a| without underflow or overflow of the squares: scaled by the largest
 /// component first. @pre a != 0 (checked by the callers, which have a convention for 0).
@@ -88,6 +93,7 @@ template <class T>
     return {s / n, m * n};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
 
 }  // namespace dualquat

@@ -3,27 +3,34 @@
 
 /// @file
 /// @brief The removable singularities of exp, log and pow, and the series that replace them
-/// near 0 (MATH.md §4 and §7). Internal.
+/// near 0 (docs/math.md §4 and §7), over any lane type (detail/simd.hpp). Internal.
 
 #include <cmath>
 #include <type_traits>
 
+#include <dualquat/config.hpp>
 #include <dualquat/detail/fast_math.hpp>
+#include <dualquat/detail/simd.hpp>
 
 namespace dualquat::detail {
+inline namespace DUALQUAT_ABI {
 
-/// Thresholds of MATH.md §7 (all verified there against a 50-digit computation). Below them the
+/// Thresholds of docs/math.md §7 (verified there against a 50-digit computation). Below them the
 /// truncated series is used; its first omitted term is at most
 ///  - small(): 2e-3 x^6 relative: 2e-21 (double), 2e-12 (float), for sinc, phi/sin(phi), S;
 ///  - cancelling(): 3e-3 x^8 relative for c and K (7e-17 / 3e-11); 0.02 x^6 for G, which only
 ///    multiplies w_d v = O(phi^2 |t|), so its effect stays below one ulp of |t|.
-/// Above them the closed forms have no division by anything smaller than sin(threshold) and their
-/// cancellation costs at most eps/threshold^2 relative on terms that are O(threshold^2) in size.
+/// Above them the closed forms have no division by anything smaller than sin(threshold), and
+/// their cancellation costs at most eps/threshold^2 relative on terms of size O(threshold^2).
 template <class T>
 struct SeriesThreshold {
     static constexpr bool is_float = std::is_same_v<T, float>;
-    [[nodiscard]] static constexpr T small() noexcept { return is_float ? T(3e-2) : T(1e-3); }
-    [[nodiscard]] static constexpr T cancelling() noexcept { return is_float ? T(0.1) : T(0.02); }
+    [[nodiscard]] DUALQUAT_MEMBER static constexpr T small() noexcept {
+        return is_float ? T(3e-2) : T(1e-3);
+    }
+    [[nodiscard]] DUALQUAT_MEMBER static constexpr T cancelling() noexcept {
+        return is_float ? T(0.1) : T(0.02);
+    }
 };
 
 /// sin(x)/x, given sin(x).
@@ -36,7 +43,7 @@ template <class T>
     return sin_x / x;
 }
 
-/// (cos x - sinc x) / x^2, the dual-part factor of exp (MATH.md 4.4), given cos(x) and sinc(x).
+/// (cos x - sinc x) / x^2, the dual-part factor of exp (docs/math.md 4.4), given cos x, sinc x.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE T exp_dual_factor(T x, T cos_x, T sinc_x) noexcept {
     if (std::fabs(x) < SeriesThreshold<T>::cancelling()) {
@@ -46,57 +53,76 @@ template <class T>
     return (cos_x - sinc_x) / (x * x);
 }
 
-/// Scalars of the power of a unit X with w >= 0 (MATH.md 4.2): with phi = atan2(s, w),
+/// Scalars of the power of a unit X with w >= 0 (docs/math.md 4.2): with phi = atan2(s, w),
 ///   X^tau = (c, S v) + eps (tau S w_d, S v_d - g v),
 ///   c = cos(tau phi), S = sin(tau phi) / s, g = G w_d, G = (tau c s - sin(tau phi) w) / s^3.
-template <class T>
+/// `outside`: lanes whose tau phi is beyond the reduction range of sincos_reduced (or NaN); the
+/// scalar function takes <cmath> there, the batch kernels the scalar function.
+template <class V>
 struct PowerScalars {
-    T c, S, g;
+    V c, S, g;
+    simd::mask_t<V> outside;
 };
 
 /// @param s |v| of X, @param w its scalar part (>= 0), @param wd the scalar of its dual part.
 /// `WithDual = false` skips g (the quaternion slerp needs only c and S).
-/// The critical path is s -> atan2 -> sincos -> S; 1/s is formed from s alone, in parallel.
-template <bool WithDual, class T>
-[[nodiscard]] DUALQUAT_INLINE PowerScalars<T> power_scalars(T s, T w, T wd, T tau) noexcept {
-    const T phi = atan2_first_quadrant(s, w);
-    const SinCos<T> sc = sincos(tau * phi);
-    const T inv_s = T(1) / (s > T(0) ? s : T(1));  // only used where s > 0 (below)
-    // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
-    const T abs_tau = std::fabs(tau);
-    const T x = (abs_tau > T(1) ? abs_tau : T(1)) * phi;
-    const T p2 = phi * phi;
-    const T t2 = tau * tau;
-    // Below `small` the series; above it phi > 0, hence s > 0, and sin(tau phi) / s is exact to
-    // rounding (the series also covers s subnormal or 0, where the quotient loses digits).
-    // Constants as products, not quotients: a division by 6 costs as much as the whole series.
-    T S;
-    if (x < SeriesThreshold<T>::small()) {
-        const T a = t2 - T(1);
-        S = tau *
-            (T(1) - a * p2 * T(1.0L / 6) + a * (T(3) * t2 - T(7)) * (p2 * p2) * T(1.0L / 360));
-    } else {
-        S = sc.sin * inv_s;
-    }
-    T g = T(0);
-    if constexpr (WithDual) {
-        if (x < SeriesThreshold<T>::cancelling()) {
-            const T b = t2 - T(4);
-            const T G = tau * (t2 - T(1)) *
-                        (T(-1.0L / 3) + b * p2 * T(1.0L / 30) -
-                         b * (T(3) * t2 - T(20)) * (p2 * p2) * T(1.0L / 2520));
-            g = G * wd;
-        } else {
-            // G w_d = ((tau c s - sn w) / s) (w_d / s) / s: never forms s^3, which would
-            // underflow for tiny s (large |tau|) while the product is representable.
-            g = (tau * sc.cos * s - sc.sin * w) * inv_s * (wd * inv_s) * inv_s;
+/// Both sides of each threshold are formed and selected; the series only where a lane needs them
+/// (for one value: a branch).
+template <bool WithDual, class V>
+[[nodiscard]] DUALQUAT_INLINE PowerScalars<V> power_scalars(V s, V w, V wd, V tau) noexcept {
+    using T = simd::value_t<V>;
+    using simd::select;
+    const V phi = atan2_first_quadrant(s, w);
+    const V tp = tau * phi;
+    SinCos<V> sc = sincos_reduced(tp);
+    if constexpr (std::is_floating_point_v<V>) {
+        if (sc.outside) {
+            sc.sin = std::sin(tp);
+            sc.cos = std::cos(tp);
+            sc.outside = false;
         }
-    } else {
-        static_cast<void>(wd);
     }
-    return {sc.cos, S, g};
+    const V one = simd::splat<V>(T(1));
+    const V inv_s = T(1) / select(s > T(0), s, one);  // only used where s > 0 (below)
+    // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
+    const V abs_tau = simd::abs(tau);
+    const V x = select(abs_tau > T(1), abs_tau, one) * phi;
+    V S = sc.sin * inv_s;
+    V g = simd::splat<V>(T(0));
+    if constexpr (WithDual) {
+        // G w_d = ((tau c s - sn w) / s) (w_d / s) / s: never forms s^3, which would underflow
+        // for tiny s (large |tau|) while the product is representable.
+        g = (tau * sc.cos * s - sc.sin * w) * inv_s * (wd * inv_s) * inv_s;
+    }
+    constexpr T threshold =
+        WithDual ? SeriesThreshold<T>::cancelling() : SeriesThreshold<T>::small();
+    if (simd::any(x < threshold)) {
+        // Below `small` the series; above it phi > 0, hence s > 0, and sin(tau phi) / s is exact
+        // to rounding (the series also covers s subnormal or 0). In tp = tau phi and phi, not in
+        // tau^2 and phi^2: (tau^2 - 1) phi^2 = tp^2 - phi^2 stays below x^2 for any tau, where
+        // tau^4 overflows (float tau > 2e9) and meets phi = 0 (a pure translation) as inf * 0.
+        const V p2 = phi * phi;
+        const V tp2 = tp * tp;
+        const V a = tp2 - p2;  // (tau^2 - 1) phi^2
+        const V S_series =
+            tau * (T(1) - a * T(1.0L / 6) + a * (T(3) * tp2 - T(7) * p2) * T(1.0L / 360));
+        S = select(x < SeriesThreshold<T>::small(), S_series, S);
+        if constexpr (WithDual) {
+            // G = tau (tau^2 - 1) (-1/3 + b phi^2 / 30 - b (3 tau^2 - 20) phi^4 / 2520),
+            // b = tau^2 - 4; g = G w_d, exactly 0 where w_d is (a pure translation: w_d = 0 and
+            // tau (tau^2 - 1) may overflow).
+            const V b = tp2 - T(4) * p2;  // (tau^2 - 4) phi^2
+            const V G = tau * (tau * tau - T(1)) *
+                        (T(-1.0L / 3) + b * T(1.0L / 30) -
+                         b * (T(3) * tp2 - T(20) * p2) * T(1.0L / 2520));
+            const V g_series = select(simd::abs(wd) <= T(0), simd::splat<V>(T(0)), G * wd);
+            g = select(x < SeriesThreshold<T>::cancelling(), g_series, g);
+        }
+    }
+    return {sc.cos, S, g, sc.outside};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat::detail
 
 #endif  // DUALQUAT_DETAIL_SERIES_HPP

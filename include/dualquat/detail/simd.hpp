@@ -1,0 +1,714 @@
+#ifndef DUALQUAT_DETAIL_SIMD_HPP
+#define DUALQUAT_DETAIL_SIMD_HPP
+
+/// @file
+/// @brief The one SIMD abstraction of the library: lane types and the operations the formulas
+/// use on them. Internal.
+///
+/// A *lane type* V is either a plain T (one value) or a `Pack<T, W, K>`: K vector registers of
+/// W bytes side by side, one value per lane. Every formula of the library (fast_math.hpp,
+/// series.hpp, the kernels of dual_quaternion.hpp, conversions.hpp and interpolation.hpp) is a
+/// template over V that uses only
+/// - the arithmetic operators (+ - * /, unary -; V with V, V with T), and comparisons, which
+///   give a mask (`mask_t<V>`: bool for T);
+/// - the free functions of this header: select, flag, negate_where, abs, sqrt, any, lane,
+///   mask_or / mask_and / mask_not, round_nearest, apply_quadrant, opaque.
+/// So the scalar functions (V = T) and the batch kernels (V = Pack) run the same source; where
+/// the scalar code branches, the formula is written as a select guarded by `if (any(mask))`,
+/// which for V = T is the branch itself.
+///
+/// Registers: GCC >= 12 and Clang >= 14 vector extensions (`vector_size`) on x86 with SSE2 or
+/// more; the compiler emits SSE2, AVX2 or AVX-512 code from the same source, as the -m flags
+/// allow, and the ABI namespace (config.hpp) is named after them. Square roots and mask tests are
+/// the compilers' own x86 builtins, so no intrinsics header is included below AVX-512. Without
+/// DUALQUAT_SIMD (DUALQUAT_NO_SIMD, other compilers, other targets) only V = T exists.
+///
+/// K registers interleaved: the long kernels are dependency chains (sqrt -> division ->
+/// polynomial -> sincos -> products); K independent chains adjacent in the code keep the
+/// execution units busy where one would wait.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <utility>
+
+#include <dualquat/config.hpp>
+
+#if DUALQUAT_SIMD && defined(__AVX512F__)
+#include <immintrin.h>  // the 512-bit square root and mask test
+#endif
+
+namespace dualquat::detail {
+inline namespace DUALQUAT_ABI {
+namespace simd {
+
+/// The unsigned integer of a float's or double's width.
+template <class T>
+using bits_t = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+
+/// f(std::integral_constant<std::size_t, I>) for I = 0 .. K-1, unrolled (a loop over an array of
+/// registers would keep them in memory at -O2).
+template <class F, std::size_t... I>
+DUALQUAT_INLINE void each_impl(F& f, std::index_sequence<I...>) noexcept {
+    (f(std::integral_constant<std::size_t, I>{}), ...);
+}
+template <std::size_t K, class F>
+DUALQUAT_INLINE void each(F&& f) noexcept {
+    each_impl(f, std::make_index_sequence<K>{});
+}
+
+/// Rounding to the nearest integer by adding and subtracting 1.5 * 2^(digits - 1): exact and
+/// branch-free for |x| < 2^(digits - 2), no conversion to an integer (which is undefined
+/// behaviour out of range), and the integer's low bits are the low bits of the sum's
+/// significand (k mod 4 included, also for negative k). The sum passes through opaque(), so
+/// that -ffast-math cannot fold (x + m) - m to x.
+template <class T>
+inline constexpr T round_magic = std::is_same_v<T, float> ? T(0x1.8p23) : T(0x1.8p52);
+
+// ---- one lane: V = T ------------------------------------------------------------------------
+
+/// Makes x opaque to the optimizer (no instruction): the reassociation of -ffast-math and the
+/// contraction into fused multiply-adds stop at it. Used where the order of the rounding
+/// matters: the argument reduction of sincos, the magic rounding, and the quantities that decide
+/// a branch (the shortest-path sign, the series thresholds), which the scalar and the batch code
+/// must decide alike.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void opaque(T& x) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+#if defined(__SSE2__)
+    __asm__("" : "+x"(x));
+#else
+    __asm__("" : "+r,m"(x));
+#endif
+#else
+    static_cast<void>(x);
+#endif
+}
+
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T select(bool m, T a, T b) noexcept {
+    return m ? a : b;
+}
+/// 1 where m, else 0.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE T flag(bool m) noexcept {
+    return m ? T(1) : T(0);
+}
+/// -x where m, else x.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T negate_where(bool m, T x) noexcept {
+    return m ? -x : x;
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T abs(T x) noexcept {
+    return std::fabs(x);
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T sqrt(T x) noexcept {
+    return std::sqrt(x);
+}
+[[nodiscard]] DUALQUAT_INLINE bool any(bool m) noexcept { return m; }
+[[nodiscard]] DUALQUAT_INLINE bool lane(bool m, std::size_t) noexcept { return m; }
+[[nodiscard]] DUALQUAT_INLINE bool mask_or(bool a, bool b) noexcept { return a || b; }
+[[nodiscard]] DUALQUAT_INLINE bool mask_and(bool a, bool b) noexcept { return a && b; }
+[[nodiscard]] DUALQUAT_INLINE bool mask_not(bool a) noexcept { return !a; }
+
+/// The nearest integer to x (|x| < 2^(digits - 2)), and in q bits whose low two are k mod 4.
+/// Beyond that range the result is meaningless (and defined): the callers recompute those.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T round_nearest(T x, bits_t<T>& q) noexcept {
+    T kd = x + round_magic<T>;
+    opaque(kd);
+    std::memcpy(&q, &kd, sizeof q);
+    return kd - round_magic<T>;
+}
+/// (sin x, cos x) from (sin r, cos r), x = k pi/2 + r, quadrant k mod 4 in q's low bits:
+/// (s, c), (c, -s), (-s, -c), (-c, s).
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void apply_quadrant(bits_t<T> q, T& s, T& c) noexcept {
+    const bool odd = (q & 1u) != 0u;
+    const T s0 = odd ? c : s;
+    const T c0 = odd ? s : c;
+    s = (q & 2u) != 0u ? -s0 : s0;
+    c = ((q + 1u) & 2u) != 0u ? -c0 : c0;
+}
+
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T load(const T* p) noexcept {
+    return *p;
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void store(T* p, T v) noexcept {
+    *p = v;
+}
+
+template <class V>
+struct lane_traits {
+    using value_type = V;
+    using mask = bool;
+    using bits = bits_t<V>;
+    static constexpr std::size_t size = 1;
+};
+
+#if DUALQUAT_SIMD
+
+// ---- one register: W bytes of T --------------------------------------------------------------
+
+template <class T, std::size_t W>
+struct RegType {
+    using type __attribute__((vector_size(W))) = T;
+    using bits __attribute__((vector_size(W))) = bits_t<T>;
+};
+/// A vector register of W bytes of T (a GCC/Clang vector-extension type).
+template <class T, std::size_t W>
+using reg_t = typename RegType<T, W>::type;
+/// Its integer twin: the comparisons' masks and the bit operations.
+template <class T, std::size_t W>
+using reg_bits_t = typename RegType<T, W>::bits;
+
+/// sqrt in every lane (the compilers' own x86 builtins: no errno branch, no intrinsics header).
+template <class R>
+[[nodiscard]] DUALQUAT_INLINE R reg_sqrt(R x) noexcept {
+    constexpr bool is_float = std::is_same_v<std::remove_reference_t<decltype(x[0])>, float>;
+    if constexpr (sizeof(R) == 16) {
+        if constexpr (is_float) {
+            return __builtin_ia32_sqrtps(x);
+        } else {
+            return __builtin_ia32_sqrtpd(x);
+        }
+#if defined(__AVX__)
+    } else if constexpr (sizeof(R) == 32) {
+        if constexpr (is_float) {
+            return __builtin_ia32_sqrtps256(x);
+        } else {
+            return __builtin_ia32_sqrtpd256(x);
+        }
+#endif
+#if defined(__AVX512F__)
+    } else if constexpr (sizeof(R) == 64) {
+        // The masked form: GCC 12's _mm512_sqrt_ps warns (-Wmaybe-uninitialized) about its own
+        // _mm512_undefined_ps() where it is inlined.
+        if constexpr (is_float) {
+            const __m512 v = __builtin_bit_cast(__m512, x);
+            return __builtin_bit_cast(R, _mm512_mask_sqrt_ps(v, static_cast<__mmask16>(0xFFFF), v));
+        } else {
+            const __m512d v = __builtin_bit_cast(__m512d, x);
+            return __builtin_bit_cast(R, _mm512_mask_sqrt_pd(v, static_cast<__mmask8>(0xFF), v));
+        }
+#endif
+    } else {
+        static_assert(sizeof(R) == 16, "a register wider than the target's: enable it with -m");
+        return x;
+    }
+}
+
+/// Whether any lane of a mask register is set.
+template <class M>
+[[nodiscard]] DUALQUAT_INLINE bool reg_any(M m) noexcept {
+    if constexpr (sizeof(M) == 16) {
+        using C __attribute__((vector_size(16))) = char;
+        return __builtin_ia32_pmovmskb128(__builtin_bit_cast(C, m)) != 0;
+#if defined(__AVX__)
+    } else if constexpr (sizeof(M) == 32) {
+        using L __attribute__((vector_size(32))) = long long;
+        const L b = __builtin_bit_cast(L, m);
+        return __builtin_ia32_ptestz256(b, b) == 0;
+#endif
+#if defined(__AVX512F__)
+    } else if constexpr (sizeof(M) == 64) {
+        const __m512i b = __builtin_bit_cast(__m512i, m);
+        return _mm512_test_epi32_mask(b, b) != 0;
+#endif
+    } else {
+        static_assert(sizeof(M) == 16, "a register wider than the target's: enable it with -m");
+        return false;
+    }
+}
+
+template <class R>
+DUALQUAT_INLINE void reg_opaque(R& x) noexcept {
+    if constexpr (sizeof(R) == 64) {
+        __asm__("" : "+v"(x));
+    } else {
+        __asm__("" : "+x"(x));
+    }
+}
+
+// ---- Pack<T, W, K>: K registers of W bytes, lane i of the pack = lane i % L of register i / L --
+
+template <class T, std::size_t W, std::size_t K>
+struct PackMask {
+    reg_bits_t<T, W> p[K];
+};
+
+// The part-wise operations (functors: always inlined, unlike lambdas).
+struct Add {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a + b;
+    }
+};
+struct Sub {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a - b;
+    }
+};
+struct Mul {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a * b;
+    }
+};
+struct Div {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a / b;
+    }
+};
+/// A comparison's mask (signed lanes) as the unsigned bits of reg_bits_t.
+template <class M>
+[[nodiscard]] DUALQUAT_INLINE auto as_bits(M m) noexcept {
+    using E = std::make_unsigned_t<std::remove_reference_t<decltype(m[0])>>;
+    using U __attribute__((vector_size(sizeof(M)))) = E;
+    return __builtin_bit_cast(U, m);
+}
+struct Less {
+    template <class R>
+    DUALQUAT_INLINE auto operator()(const R& a, const R& b) const noexcept {
+        return as_bits(a < b);
+    }
+};
+struct LessEq {
+    template <class R>
+    DUALQUAT_INLINE auto operator()(const R& a, const R& b) const noexcept {
+        return as_bits(a <= b);
+    }
+};
+struct Or {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a | b;
+    }
+};
+struct And {
+    template <class R>
+    DUALQUAT_INLINE R operator()(const R& a, const R& b) const noexcept {
+        return a & b;
+    }
+};
+
+/// out.p[i] = f(a.p[i], b.p[i]) for every register.
+template <class Out, class F, class A, class B, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE Out map2(F f, const A& a, const B& b,
+                                       std::index_sequence<I...>) noexcept {
+    return Out{{f(a.p[I], b.p[I])...}};
+}
+
+template <class T, std::size_t W, std::size_t K>
+struct Pack {
+    static_assert(W == 16 || W == 32 || W == 64, "16, 32 or 64 bytes");
+    using value_type = T;
+    using R = reg_t<T, W>;
+    using Mask = PackMask<T, W, K>;
+    using Seq = std::make_index_sequence<K>;
+    static constexpr std::size_t lanes_per_reg = W / sizeof(T);
+    static constexpr std::size_t size = K * lanes_per_reg;
+
+    R p[K];
+
+    /// x in every lane.
+    [[nodiscard]] static DUALQUAT_INLINE Pack broadcast(T x) noexcept {
+        const R r = R{} + x;  // the scalar operand is splat
+        Pack out;
+        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { out.p[i] = r; });
+        return out;
+    }
+
+    friend DUALQUAT_INLINE Pack operator+(const Pack& a, const Pack& b) noexcept {
+        return map2<Pack>(Add{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Pack operator-(const Pack& a, const Pack& b) noexcept {
+        return map2<Pack>(Sub{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Pack operator*(const Pack& a, const Pack& b) noexcept {
+        return map2<Pack>(Mul{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Pack operator/(const Pack& a, const Pack& b) noexcept {
+        return map2<Pack>(Div{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Pack operator-(const Pack& a) noexcept {
+        return map2<Pack>(Sub{}, Pack{}, a, Seq{});
+    }
+    friend DUALQUAT_INLINE Pack operator+(const Pack& a, T b) noexcept { return a + broadcast(b); }
+    friend DUALQUAT_INLINE Pack operator-(const Pack& a, T b) noexcept { return a - broadcast(b); }
+    friend DUALQUAT_INLINE Pack operator*(const Pack& a, T b) noexcept { return a * broadcast(b); }
+    friend DUALQUAT_INLINE Pack operator/(const Pack& a, T b) noexcept { return a / broadcast(b); }
+    friend DUALQUAT_INLINE Pack operator+(T a, const Pack& b) noexcept { return broadcast(a) + b; }
+    friend DUALQUAT_INLINE Pack operator-(T a, const Pack& b) noexcept { return broadcast(a) - b; }
+    friend DUALQUAT_INLINE Pack operator*(T a, const Pack& b) noexcept { return broadcast(a) * b; }
+    friend DUALQUAT_INLINE Pack operator/(T a, const Pack& b) noexcept { return broadcast(a) / b; }
+    friend DUALQUAT_INLINE Mask operator<(const Pack& a, const Pack& b) noexcept {
+        return map2<Mask>(Less{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Mask operator<=(const Pack& a, const Pack& b) noexcept {
+        return map2<Mask>(LessEq{}, a, b, Seq{});
+    }
+    friend DUALQUAT_INLINE Mask operator>(const Pack& a, const Pack& b) noexcept { return b < a; }
+    friend DUALQUAT_INLINE Mask operator>=(const Pack& a, const Pack& b) noexcept {
+        return b <= a;
+    }
+    friend DUALQUAT_INLINE Mask operator<(const Pack& a, T b) noexcept { return a < broadcast(b); }
+    friend DUALQUAT_INLINE Mask operator<=(const Pack& a, T b) noexcept {
+        return a <= broadcast(b);
+    }
+    friend DUALQUAT_INLINE Mask operator>(const Pack& a, T b) noexcept { return broadcast(b) < a; }
+    friend DUALQUAT_INLINE Mask operator>=(const Pack& a, T b) noexcept {
+        return broadcast(b) <= a;
+    }
+};
+
+template <class T, std::size_t W, std::size_t K>
+struct lane_traits<Pack<T, W, K>> {
+    using value_type = T;
+    using mask = PackMask<T, W, K>;
+    using bits = PackMask<T, W, K>;
+    static constexpr std::size_t size = Pack<T, W, K>::size;
+};
+
+// The free functions of the lane-type interface, for packs. Masks are all-ones or all-zeros per
+// lane, so select and the sign operations are bit operations (cheaper than a blend below
+// SSE4.1).
+
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> select(const PackMask<T, W, K>& m,
+                                                   const Pack<T, W, K>& a,
+                                                   const Pack<T, W, K>& b) noexcept {
+    using B = reg_bits_t<T, W>;
+    Pack<T, W, K> r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        r.p[i] = __builtin_bit_cast(reg_t<T, W>, (__builtin_bit_cast(B, a.p[i]) & m.p[i]) |
+                                                     (__builtin_bit_cast(B, b.p[i]) & ~m.p[i]));
+    });
+    return r;
+}
+/// 1 where m, else 0: the bits of 1.0 kept where m. (`flag<V>(m)`: V is not deduced.)
+template <class P, std::enable_if_t<!std::is_floating_point_v<P>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE P flag(const typename lane_traits<P>::mask& m) noexcept {
+    using T = typename P::value_type;
+    using B = reg_bits_t<T, sizeof(typename P::R)>;
+    constexpr std::size_t K = sizeof(m.p) / sizeof(m.p[0]);
+    const B one = __builtin_bit_cast(B, P::broadcast(T(1)).p[0]);
+    P r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        r.p[i] = __builtin_bit_cast(typename P::R, one & m.p[i]);
+    });
+    return r;
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> negate_where(const PackMask<T, W, K>& m,
+                                                         const Pack<T, W, K>& x) noexcept {
+    using B = reg_bits_t<T, W>;
+    const bits_t<T> sign = bits_t<T>(1) << (8 * sizeof(T) - 1);
+    Pack<T, W, K> r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        r.p[i] = __builtin_bit_cast(reg_t<T, W>, __builtin_bit_cast(B, x.p[i]) ^ (m.p[i] & sign));
+    });
+    return r;
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> abs(const Pack<T, W, K>& x) noexcept {
+    using B = reg_bits_t<T, W>;
+    const bits_t<T> magnitude = ~(bits_t<T>(1) << (8 * sizeof(T) - 1));
+    Pack<T, W, K> r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        r.p[i] = __builtin_bit_cast(reg_t<T, W>, __builtin_bit_cast(B, x.p[i]) & magnitude);
+    });
+    return r;
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> sqrt(const Pack<T, W, K>& x) noexcept {
+    Pack<T, W, K> r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { r.p[i] = reg_sqrt(x.p[i]); });
+    return r;
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE PackMask<T, W, K> mask_or(const PackMask<T, W, K>& a,
+                                                        const PackMask<T, W, K>& b) noexcept {
+    return map2<PackMask<T, W, K>>(Or{}, a, b, std::make_index_sequence<K>{});
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE PackMask<T, W, K> mask_and(const PackMask<T, W, K>& a,
+                                                         const PackMask<T, W, K>& b) noexcept {
+    return map2<PackMask<T, W, K>>(And{}, a, b, std::make_index_sequence<K>{});
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE PackMask<T, W, K> mask_not(const PackMask<T, W, K>& a) noexcept {
+    PackMask<T, W, K> r;
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { r.p[i] = ~a.p[i]; });
+    return r;
+}
+/// One test of the OR of all registers.
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE bool any(const PackMask<T, W, K>& m) noexcept {
+    reg_bits_t<T, W> r = m.p[0];
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        if constexpr (i > 0) r |= m.p[i];
+    });
+    return reg_any(r);
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE bool lane(const PackMask<T, W, K>& m, std::size_t i) noexcept {
+    constexpr std::size_t L = W / sizeof(T);
+    return m.p[i / L][i % L] != 0;
+}
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void opaque(Pack<T, W, K>& x) noexcept {
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { reg_opaque(x.p[i]); });
+}
+template <class T, std::size_t W, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> round_nearest(const Pack<T, W, K>& x,
+                                                          PackMask<T, W, K>& q) noexcept {
+    Pack<T, W, K> kd = x + round_magic<T>;
+    opaque(kd);
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        q.p[i] = __builtin_bit_cast(reg_bits_t<T, W>, kd.p[i]);
+    });
+    return kd - round_magic<T>;
+}
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void apply_quadrant(const PackMask<T, W, K>& q, Pack<T, W, K>& s,
+                                    Pack<T, W, K>& c) noexcept {
+    using B = reg_bits_t<T, W>;
+    using U = bits_t<T>;
+    constexpr int sign_shift = 8 * sizeof(T) - 2;  // bit 1 -> the sign bit
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        // The swap of odd quadrants by xor: s ^ ((s ^ c) & odd) is c where odd, s elsewhere;
+        // odd = -(q & 1) is all ones there (no 64-bit compare: SSE2 has none).
+        const B odd = B{} - (q.p[i] & U(1));
+        const B bs = __builtin_bit_cast(B, s.p[i]);
+        const B bc = __builtin_bit_cast(B, c.p[i]);
+        const B swap = (bs ^ bc) & odd;
+        const B sign_s = (q.p[i] & U(2)) << sign_shift;
+        const B sign_c = ((q.p[i] + U(1)) & U(2)) << sign_shift;
+        s.p[i] = __builtin_bit_cast(reg_t<T, W>, bs ^ swap ^ sign_s);
+        c.p[i] = __builtin_bit_cast(reg_t<T, W>, bc ^ swap ^ sign_c);
+    });
+}
+
+/// Lanes from memory (any alignment) and back.
+template <class P>
+[[nodiscard]] DUALQUAT_INLINE P load(const typename P::value_type* p) noexcept {
+    P r;
+    std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
+    return r;
+}
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void store(T* p, const Pack<T, W, K>& v) noexcept {
+    std::memcpy(p, static_cast<const void*>(v.p), sizeof v.p);
+}
+
+// ---- elements of C components stored one after the other (AoS) <-> one pack per component --
+
+/// Index lists of __builtin_shufflevector, computed at compile time.
+namespace shuffle {
+
+enum Kind { even, odd, zip_lo, zip_hi, gather3_ab, gather3_c, scatter3_ab, scatter3_c };
+
+/// Lane j of the result of shuffling two registers of N lanes (indices 0..2N-1).
+/// gather3_*: component c of points stored x y z x y z... in three registers (first from the
+/// first two, then the third); scatter3_*: register k of that storage from x, y (then z).
+[[nodiscard]] constexpr int index(Kind kind, int n, int j, int arg) noexcept {
+    switch (kind) {
+        case even:
+            return 2 * j;
+        case odd:
+            return 2 * j + 1;
+        case zip_lo:
+            return (j % 2 == 0 ? 0 : n) + j / 2;
+        case zip_hi:
+            return (j % 2 == 0 ? 0 : n) + n / 2 + j / 2;
+        case gather3_ab: {
+            const int e = 3 * j + arg;  // arg = component
+            return e < 2 * n ? e : 0;
+        }
+        case gather3_c: {
+            const int e = 3 * j + arg;
+            return e < 2 * n ? j : n + (e - 2 * n);
+        }
+        case scatter3_ab: {
+            const int e = arg * n + j;  // arg = register
+            const int c = e % 3;
+            return c == 0 ? e / 3 : c == 1 ? n + e / 3 : 0;
+        }
+        case scatter3_c: {
+            const int e = arg * n + j;
+            return e % 3 == 2 ? n + e / 3 : j;
+        }
+    }
+    return 0;
+}
+
+template <Kind K, int N, int Arg, std::size_t... J>
+constexpr auto make(std::index_sequence<J...>) noexcept {
+    return std::integer_sequence<int, index(K, N, static_cast<int>(J), Arg)...>{};
+}
+
+template <class R, int... I>
+[[nodiscard]] DUALQUAT_INLINE R apply(R a, R b, std::integer_sequence<int, I...>) noexcept {
+    return __builtin_shufflevector(a, b, I...);
+}
+
+template <Kind K, int Arg = 0, class R>
+[[nodiscard]] DUALQUAT_INLINE R two(R a, R b) noexcept {
+    constexpr int n = static_cast<int>(sizeof(R) / sizeof(a[0]));
+    return apply(a, b, make<K, n, Arg>(std::make_index_sequence<static_cast<std::size_t>(n)>{}));
+}
+
+/// The even elements of the 8N values of eight registers, then the odd ones.
+template <class R>
+DUALQUAT_INLINE void unzip(R (&v)[8]) noexcept {
+    const R w[8] = {two<even>(v[0], v[1]), two<even>(v[2], v[3]), two<even>(v[4], v[5]),
+                    two<even>(v[6], v[7]), two<odd>(v[0], v[1]),  two<odd>(v[2], v[3]),
+                    two<odd>(v[4], v[5]),  two<odd>(v[6], v[7])};
+    each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = w[i]; });
+}
+/// The first half of the 8N values interleaved with the second half.
+template <class R>
+DUALQUAT_INLINE void zip(R (&v)[8]) noexcept {
+    const R w[8] = {two<zip_lo>(v[0], v[4]), two<zip_hi>(v[0], v[4]), two<zip_lo>(v[1], v[5]),
+                    two<zip_hi>(v[1], v[5]), two<zip_lo>(v[2], v[6]), two<zip_hi>(v[2], v[6]),
+                    two<zip_lo>(v[3], v[7]), two<zip_hi>(v[3], v[7])};
+    each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = w[i]; });
+}
+
+}  // namespace shuffle
+
+/// N = W / sizeof(T) elements of C components (C = 8: dual quaternions, C = 3: vectors) stored
+/// one after the other at p, into one register per component (lane i = element i), and back.
+/// The 8N values have index (lane, component) = 8 lane + component and must get
+/// (component, lane) = N component + lane: a rotation of the index bits by 3 to the right, or
+/// by log2(N) to the left. A perfect unshuffle (even elements, then odd) rotates them right by
+/// one, a perfect shuffle (zip) left by one.
+template <std::size_t C, class R>
+DUALQUAT_INLINE void reg_load_aos(const unsigned char* p, R (&c)[C]) noexcept {
+    static_assert(C == 8 || C == 3);
+    constexpr std::size_t N = sizeof(R) / sizeof(c[0][0]);
+    R v[C];
+    std::memcpy(static_cast<void*>(v), p, sizeof v);
+    if constexpr (C == 8) {
+        if constexpr (N <= 8) {  // rotate left by log2(N) (fewer stages)
+            shuffle::zip(v);
+            if constexpr (N >= 4) shuffle::zip(v);
+            if constexpr (N >= 8) shuffle::zip(v);
+        } else {
+            shuffle::unzip(v);
+            shuffle::unzip(v);
+            shuffle::unzip(v);
+        }
+        each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { c[i] = v[i]; });
+    } else {
+        using shuffle::gather3_ab;
+        using shuffle::gather3_c;
+        c[0] = shuffle::two<gather3_c, 0>(shuffle::two<gather3_ab, 0>(v[0], v[1]), v[2]);
+        c[1] = shuffle::two<gather3_c, 1>(shuffle::two<gather3_ab, 1>(v[0], v[1]), v[2]);
+        c[2] = shuffle::two<gather3_c, 2>(shuffle::two<gather3_ab, 2>(v[0], v[1]), v[2]);
+    }
+}
+template <std::size_t C, class R>
+DUALQUAT_INLINE void reg_store_aos(unsigned char* p, const R (&c)[C]) noexcept {
+    static_assert(C == 8 || C == 3);
+    constexpr std::size_t N = sizeof(R) / sizeof(c[0][0]);
+    R v[C];
+    if constexpr (C == 8) {
+        each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = c[i]; });
+        if constexpr (N <= 8) {  // the inverse rotation
+            shuffle::unzip(v);
+            if constexpr (N >= 4) shuffle::unzip(v);
+            if constexpr (N >= 8) shuffle::unzip(v);
+        } else {
+            shuffle::zip(v);
+            shuffle::zip(v);
+            shuffle::zip(v);
+        }
+    } else {
+        using shuffle::scatter3_ab;
+        using shuffle::scatter3_c;
+        v[0] = shuffle::two<scatter3_c, 0>(shuffle::two<scatter3_ab, 0>(c[0], c[1]), c[2]);
+        v[1] = shuffle::two<scatter3_c, 1>(shuffle::two<scatter3_ab, 1>(c[0], c[1]), c[2]);
+        v[2] = shuffle::two<scatter3_c, 2>(shuffle::two<scatter3_ab, 2>(c[0], c[1]), c[2]);
+    }
+    std::memcpy(p, static_cast<const void*>(v), sizeof v);
+}
+
+/// Pack::size elements of C components at p into C packs (register k of every component holds
+/// elements k L .. k L + L - 1), and back.
+template <std::size_t C, class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void load_aos(const T* p, Pack<T, W, K> (&c)[C]) noexcept {
+    constexpr std::size_t L = W / sizeof(T);
+    each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        reg_t<T, W> r[C];
+        reg_load_aos<C>(static_cast<const unsigned char*>(static_cast<const void*>(p + k * L * C)),
+                        r);
+        each<C>([&](auto j) DUALQUAT_LAMBDA_INLINE { c[j].p[k] = r[j]; });
+    });
+}
+template <std::size_t C, class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void store_aos(T* p, const Pack<T, W, K> (&c)[C]) noexcept {
+    constexpr std::size_t L = W / sizeof(T);
+    each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        reg_t<T, W> r[C];
+        each<C>([&](auto j) DUALQUAT_LAMBDA_INLINE { r[j] = c[j].p[k]; });
+        reg_store_aos<C>(static_cast<unsigned char*>(static_cast<void*>(p + k * L * C)), r);
+    });
+}
+
+/// The widest register the target has, and the packs of the batch kernels: one register for the
+/// short kernels (DLB, normalize, points), `long_parts` interleaved for those with a
+/// transcendental chain (ScLERP, SEP, KenLERP; AVX-512 has 32 registers, the others 16).
+#if defined(__AVX512F__)
+inline constexpr std::size_t register_bytes = 64;
+inline constexpr std::size_t long_parts = 2;
+#elif defined(__AVX__)
+inline constexpr std::size_t register_bytes = 32;
+inline constexpr std::size_t long_parts = 4;
+#else
+inline constexpr std::size_t register_bytes = 16;
+inline constexpr std::size_t long_parts = 4;
+#endif
+
+#endif  // DUALQUAT_SIMD
+
+// ---- scalar AoS "transposition": the element itself (one lane) --------------------------------
+
+template <std::size_t C, class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void load_aos(const T* p, T (&c)[C]) noexcept {
+    for (std::size_t j = 0; j < C; ++j) c[j] = p[j];
+}
+template <std::size_t C, class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void store_aos(T* p, const T (&c)[C]) noexcept {
+    for (std::size_t j = 0; j < C; ++j) p[j] = c[j];
+}
+
+template <class V>
+using mask_t = typename lane_traits<V>::mask;
+template <class V>
+using value_t = typename lane_traits<V>::value_type;
+
+/// V with x in every lane.
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE V splat(value_t<V> x) noexcept {
+    if constexpr (std::is_floating_point_v<V>) {
+        return x;
+    } else {
+        return V::broadcast(x);
+    }
+}
+
+}  // namespace simd
+}  // namespace DUALQUAT_ABI
+}  // namespace dualquat::detail
+
+#endif  // DUALQUAT_DETAIL_SIMD_HPP
