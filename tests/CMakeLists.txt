@@ -1,5 +1,20 @@
 include(doctest)  # doctest_discover_tests(); on CMAKE_MODULE_PATH via doctest's config (or fetched tree)
 add_subdirectory(glm)  # the GLM adapter tests in other GLM configurations, one executable each (ODR)
+add_subdirectory(abi)  # translation units with different macros and instruction sets, one program
+
+# ---- a user's translation unit under strict warnings, the headers by plain -I (not as system
+# headers): built as part of `all`, so a warning in a header breaks the build; run as a test.
+add_executable(dualquat_strict_user strict/strict_user.cpp)
+target_include_directories(dualquat_strict_user PRIVATE "${PROJECT_SOURCE_DIR}/include")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(dualquat_strict_user PRIVATE -Werror -Wall -Wextra -Wpedantic
+    -Wconversion -Wshadow -Wfloat-equal -Wdouble-promotion -Wold-style-cast)
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(dualquat_strict_user PRIVATE -Werror -Weverything -Wno-c++98-compat
+    -Wno-c++98-compat-pedantic -Wno-padded -Wno-documentation-unknown-command)
+endif()
+add_test(NAME strict.user_translation_unit COMMAND dualquat_strict_user)
+set_tests_properties(strict.user_translation_unit PROPERTIES LABELS unit)
 
 # ---- unit tests: every tests/test_*.cpp (+ the doctest main) in one executable.
 # New test files are picked up on the next build (CONFIGURE_DEPENDS re-globs).

@@ -5,8 +5,10 @@
 /// @brief Precondition checks, tolerances, the scalar-parameter type, and the configuration every
 /// header shares: which SIMD registers the build uses and the ABI namespace named after it.
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <type_traits>
 
 #include <dualquat/version.hpp>
@@ -138,6 +140,117 @@ namespace dualquat {
 namespace detail {
 inline namespace DUALQUAT_ABI {
 
+/// The <cmath> functions and <limits> constants the library uses, per configuration. The
+/// standard library's inline functions (std::fabs(float), std::isfinite, numeric_limits<T>::max()
+/// and the like) are one copy per program: in a program whose files are built with different -m
+/// flags, an unoptimized build (where they are calls) may run the -mavx2 file's copy from a file
+/// built for SSE2. These call the compilers' builtins (inline instructions or the C library's
+/// own functions) from inside the ABI namespace.
+namespace math {
+
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQUAT_MATH_1(name)                                                     \
+    template <class T>                                                            \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept {                          \
+        if constexpr (std::is_same_v<T, float>) {                                 \
+            return __builtin_##name##f(x);                                        \
+        } else {                                                                  \
+            static_assert(std::is_same_v<T, double>, "float or double");          \
+            return __builtin_##name(x);                                           \
+        }                                                                         \
+    }
+#define DUALQUAT_MATH_2(name)                                                     \
+    template <class T>                                                            \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x, T y) noexcept {                     \
+        if constexpr (std::is_same_v<T, float>) {                                 \
+            return __builtin_##name##f(x, y);                                     \
+        } else {                                                                  \
+            static_assert(std::is_same_v<T, double>, "float or double");          \
+            return __builtin_##name(x, y);                                        \
+        }                                                                         \
+    }
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER bool isfinite(T x) noexcept {
+    return __builtin_isfinite(x);
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER bool isnan(T x) noexcept {
+    return __builtin_isnan(x);
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER T ldexp(T x, int e) noexcept {
+    if constexpr (std::is_same_v<T, float>) {
+        return __builtin_ldexpf(x, e);
+    } else {
+        return __builtin_ldexp(x, e);
+    }
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER int ilogb(T x) noexcept {
+    if constexpr (std::is_same_v<T, float>) {
+        return __builtin_ilogbf(x);
+    } else {
+        return __builtin_ilogb(x);
+    }
+}
+#else
+#define DUALQUAT_MATH_1(name)                                \
+    template <class T>                                       \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept {     \
+        return std::name(x);                                 \
+    }
+#define DUALQUAT_MATH_2(name)                                \
+    template <class T>                                       \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x, T y) noexcept { \
+        return std::name(x, y);                              \
+    }
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER bool isfinite(T x) noexcept {
+    return std::isfinite(x);
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER bool isnan(T x) noexcept {
+    return std::isnan(x);
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER T ldexp(T x, int e) noexcept {
+    return std::ldexp(x, e);
+}
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER int ilogb(T x) noexcept {
+    return std::ilogb(x);
+}
+#endif
+DUALQUAT_MATH_1(fabs)
+DUALQUAT_MATH_1(sqrt)
+DUALQUAT_MATH_1(sin)
+DUALQUAT_MATH_1(cos)
+DUALQUAT_MATH_1(atan)
+DUALQUAT_MATH_1(exp)
+DUALQUAT_MATH_1(cbrt)
+DUALQUAT_MATH_1(round)
+DUALQUAT_MATH_2(fmax)
+DUALQUAT_MATH_2(fmod)
+DUALQUAT_MATH_2(atan2)
+#undef DUALQUAT_MATH_1
+#undef DUALQUAT_MATH_2
+
+/// std::numeric_limits<T>'s values as constants (no function call in unoptimized builds).
+template <class T>
+inline constexpr T max_value = std::numeric_limits<T>::max();
+template <class T>
+inline constexpr T min_normal = std::numeric_limits<T>::min();
+template <class T>
+inline constexpr T epsilon = std::numeric_limits<T>::epsilon();
+template <class T>
+inline constexpr T quiet_nan = std::numeric_limits<T>::quiet_NaN();
+template <class T>
+inline constexpr T infinity = std::numeric_limits<T>::infinity();
+template <class T>
+inline constexpr T denorm_min = std::numeric_limits<T>::denorm_min();
+
+}  // namespace math
+
 [[noreturn]] inline void assertion_failed(const char* cond, const char* msg, const char* file,
                                           int line) noexcept {
     std::fprintf(stderr, "dualquat: precondition failed: %s (%s) at %s:%d\n", msg, cond, file,
@@ -154,6 +267,18 @@ struct type_identity {
 };
 template <class T>
 using type_identity_t = typename type_identity<T>::type;
+
+/// a == b exactly (NaN unequal to everything), without -Wfloat-equal in users' builds: the
+/// library's exact comparisons are deliberate.
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER constexpr bool equal(T a, T b) noexcept {
+    return a <= b && a >= b;
+}
+/// x == 0 (either sign), as equal().
+template <class T>
+[[nodiscard]] DUALQUAT_MEMBER constexpr bool is_zero(T x) noexcept {
+    return x <= T(0) && x >= T(0);
+}
 
 /// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly
 /// (and, inside the library, a T itself: T may be a SIMD pack there).

@@ -6,7 +6,7 @@
 /// matrices (column-major, like GLM and OpenGL).
 ///
 /// Reference: docs/math.md §1. Convention x' = R x + t ("rotate, then translate"), d = 1/2 t r.
-/// The article's Eq. (1) prints d = 1/2 r t, which is x' = R (x + t): ERRATA E1.
+/// The article's Eq. (1) prints d = 1/2 r t, which is x' = R (x + t): docs/errata.md E1.
 
 #include <array>
 #include <cmath>
@@ -50,7 +50,7 @@ template <class T>
 }
 
 /// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v + \vec v\times\vec v_d) @f$.
-/// @pre zeta unit. (For a zeta with |r| != 1, normalize first: ERRATA E11.)
+/// @pre zeta unit. (For a zeta with |r| != 1, normalize first: docs/errata.md E11.)
 template <class T>
 [[nodiscard]] constexpr Vector3<T> translation(const DualQuaternion<T>& unit_dq) noexcept {
     const Quaternion<T>& r = unit_dq.real;
@@ -123,12 +123,12 @@ using Matrix3 = std::array<T, 9>;
 // X^T X = I to a few ulps: columns of unit length and orthogonal (NaN fails).
 template <class T>
 [[nodiscard]] bool is_orthonormal(const Matrix3<T>& x) noexcept {
-    const T tol = T(64) * std::numeric_limits<T>::epsilon();
+    const T tol = T(64) * detail::math::epsilon<T>;
     for (std::size_t i = 0; i < 3; ++i) {
         for (std::size_t j = i; j < 3; ++j) {
             const T c =
                 x[3 * i] * x[3 * j] + x[3 * i + 1] * x[3 * j + 1] + x[3 * i + 2] * x[3 * j + 2];
-            if (!(std::fabs(c - (i == j ? T(1) : T(0))) <= tol)) {
+            if (!(detail::math::fabs(c - (i == j ? T(1) : T(0))) <= tol)) {
                 return false;
             }
         }
@@ -151,18 +151,18 @@ template <class T>
             x[2] * x[7] - x[1] * x[8], x[0] * x[8] - x[2] * x[6], x[1] * x[6] - x[0] * x[7],
             x[1] * x[5] - x[2] * x[4], x[2] * x[3] - x[0] * x[5], x[0] * x[4] - x[1] * x[3]};
         const T det = x[0] * cof[0] + x[1] * cof[1] + x[2] * cof[2];
-        if (!(det > T(0)) || !std::isfinite(det)) {
+        if (!(det > T(0)) || !detail::math::isfinite(det)) {
             return false;
         }
-        const T g = T(1) / std::cbrt(det);
+        const T g = T(1) / detail::math::cbrt(det);
         const T h = T(1) / (g * det);  // (g X)^-T = cof / (g det)
         T change = T(0);
         for (std::size_t i = 0; i < 9; ++i) {
             const T next = T(0.5) * (g * x[i] + h * cof[i]);
-            change = std::fmax(change, std::fabs(next - x[i]));
+            change = detail::math::fmax(change, detail::math::fabs(next - x[i]));
             x[i] = next;
         }
-        if (change <= T(8) * std::numeric_limits<T>::epsilon()) {
+        if (change <= T(8) * detail::math::epsilon<T>) {
             // The exit test sees the last change only: a block singular to working precision
             // can stall far from a rotation, and NaN entries are invisible to std::fmax.
             return is_orthonormal(x);
@@ -183,23 +183,23 @@ template <class T>
     const T trace = r00 + r11 + r22;
     Quaternion<T> q{};
     if (trace >= r00 && trace >= r11 && trace >= r22) {
-        const T s = std::sqrt(T(1) + trace) * T(2);  // 4 w
+        const T s = detail::math::sqrt(T(1) + trace) * T(2);  // 4 w
         q = {s / T(4), (r21 - r12) / s, (r02 - r20) / s, (r10 - r01) / s};
     } else if (r00 >= r11 && r00 >= r22) {
-        const T s = std::sqrt(T(1) + r00 - r11 - r22) * T(2);  // 4 x
+        const T s = detail::math::sqrt(T(1) + r00 - r11 - r22) * T(2);  // 4 x
         q = {(r21 - r12) / s, s / T(4), (r01 + r10) / s, (r02 + r20) / s};
     } else if (r11 >= r22) {
-        const T s = std::sqrt(T(1) - r00 + r11 - r22) * T(2);  // 4 y
+        const T s = detail::math::sqrt(T(1) - r00 + r11 - r22) * T(2);  // 4 y
         q = {(r02 - r20) / s, (r01 + r10) / s, s / T(4), (r12 + r21) / s};
     } else {
-        const T s = std::sqrt(T(1) - r00 - r11 + r22) * T(2);  // 4 z
+        const T s = detail::math::sqrt(T(1) - r00 - r11 + r22) * T(2);  // 4 z
         q = {(r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, s / T(4)};
     }
     // One sign for one matrix, whichever branch ran; then remove the last rounding of |q|. (Not
     // normalize(): its precondition check may throw, and this function is noexcept; |q| >= 1/2
     // here, the block being orthonormal.)
     const Quaternion<T> c = q.w < T(0) ? -q : q;
-    return (T(1) / std::sqrt(dot(c, c))) * c;
+    return (T(1) / detail::math::sqrt(dot(c, c))) * c;
 }
 
 }  // namespace DUALQUAT_ABI
@@ -224,9 +224,9 @@ template <class T>
     // to entries near 1, the determinant neither overflows nor underflows (float scale 1e13 did,
     // and gave NaN).
     T largest = T(0);
-    for (const T e : block) largest = std::fmax(largest, std::fabs(e));
-    if (largest > T(0) && largest <= std::numeric_limits<T>::max()) {
-        const T scale = std::ldexp(T(1), -std::ilogb(largest));
+    for (const T e : block) largest = detail::math::fmax(largest, detail::math::fabs(e));
+    if (largest > T(0) && largest <= detail::math::max_value<T>) {
+        const T scale = detail::math::ldexp(T(1), -detail::math::ilogb(largest));
         for (T& e : block) e *= scale;
     }
     const bool ok = detail::nearest_rotation(block);

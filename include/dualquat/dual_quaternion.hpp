@@ -48,7 +48,7 @@ inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] constexpr bool operator==(const DualNumber<T>& a, const DualNumber<T>& b) noexcept {
-    return a.real == b.real && a.dual == b.dual;
+    return detail::equal(a.real, b.real) && detail::equal(a.dual, b.dual);
 }
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const DualNumber<T>& a, const DualNumber<T>& b) noexcept {
@@ -131,14 +131,14 @@ template <class T>
 }
 /// @brief Combined conjugate @f$ \zeta^\dagger = r^* - \varepsilon d^* @f$ (conjugate 3): the one of
 /// the point sandwich @f$ \zeta(1 + \varepsilon\vec x)\zeta^\dagger = 1 + \varepsilon(Rx + t) @f$.
-/// (The article's footnote recommends conjugate 2 for points; that is wrong, see ERRATA E2.)
+/// (The article's footnote recommends conjugate 2 for points; that is wrong, see docs/errata.md E2.)
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> combined_conjugate(const DualQuaternion<T>& a) noexcept {
     return {conjugate(a.real), -conjugate(a.dual)};
 }
 
-/// @brief @f$ \zeta\zeta^* = |r|^2 + 2\varepsilon\,(r\cdot d) @f$, a dual scalar. (The article
-/// calls this the magnitude; it is the squared norm, ERRATA E3.)
+/// @brief The squared norm @f$ \zeta\zeta^* = |r|^2 + 2\varepsilon\,(r\cdot d) @f$, a dual scalar. (The article
+/// calls this the magnitude; it is the squared norm, docs/errata.md E3.)
 template <class T>
 [[nodiscard]] constexpr DualNumber<T> squared_norm(const DualQuaternion<T>& a) noexcept {
     return {dot(a.real, a.real), T(2) * dot(a.real, a.dual)};
@@ -161,9 +161,9 @@ template <class T>
                            scalar_t<T> tolerance = Tolerance<T>::unit()) noexcept {
     const T n2 = dot(a.real, a.real);
     const T d2 = dot(a.dual, a.dual);
-    const T scale = d2 > T(1) ? std::sqrt(d2) : T(1);
-    return std::fabs(n2 - T(1)) <= tolerance && std::isfinite(n2) && std::isfinite(d2) &&
-           std::fabs(dot(a.real, a.dual)) <= tolerance * scale;
+    const T scale = d2 > T(1) ? detail::math::sqrt(d2) : T(1);
+    return detail::math::fabs(n2 - T(1)) <= tolerance && detail::math::isfinite(n2) && detail::math::isfinite(d2) &&
+           detail::math::fabs(dot(a.real, a.dual)) <= tolerance * scale;
 }
 
 }  // namespace DUALQUAT_ABI
@@ -173,12 +173,12 @@ inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] bool is_finite(const Quaternion<T>& q) noexcept {
-    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    return detail::math::isfinite(q.w) && detail::math::isfinite(q.x) && detail::math::isfinite(q.y) && detail::math::isfinite(q.z);
 }
 
 template <class T>
 [[nodiscard]] constexpr DualQuaternion<T> nan_dual_quaternion() noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const T nan = detail::math::quiet_nan<T>;
     return {{nan, nan, nan, nan}, {nan, nan, nan, nan}};
 }
 
@@ -186,8 +186,8 @@ template <class T>
 template <class V>
 [[nodiscard]] DUALQUAT_INLINE auto squared_norm_in_safe_range(const V& n2) noexcept {
     using T = simd::value_t<V>;
-    return simd::mask_and(n2 >= std::numeric_limits<T>::min() * T(16),
-                          n2 <= std::numeric_limits<T>::max() / T(16));
+    return simd::mask_and(n2 >= detail::math::min_normal<T> * T(16),
+                          n2 <= detail::math::max_value<T> / T(16));
 }
 
 /// A dual quaternion as two quaternion shapes (quaternion.hpp: one pose in registers, or one
@@ -233,8 +233,8 @@ template <class T>
 [[nodiscard]] DUALQUAT_NOINLINE DualQuaternion<T> normalize_rescaled(
     const DualQuaternion<T>& a) noexcept {
     const Quaternion<T>& r = a.real;
-    const T m = std::fmax(std::fmax(std::fabs(r.w), std::fabs(r.x)),
-                          std::fmax(std::fabs(r.y), std::fabs(r.z)));
+    const T m = detail::math::fmax(detail::math::fmax(detail::math::fabs(r.w), detail::math::fabs(r.x)),
+                          detail::math::fmax(detail::math::fabs(r.y), detail::math::fabs(r.z)));
     // Division, not (1 / m) *: the reciprocal overflows for subnormal m.
     const DualQuaternion<T> z = {{r.w / m, r.x / m, r.y / m, r.z / m},
                                  {a.dual.w / m, a.dual.x / m, a.dual.y / m, a.dual.z / m}};
@@ -285,9 +285,9 @@ template <class T>
     // unit to rounding already is returned as it is. (Without -ffast-math normalize() is a fixed
     // point anyway and this test would cost every call.)
     const Quaternion<T>& d = a.dual;
-    const T e4 = T(4) * std::numeric_limits<T>::epsilon();
-    const T d1 = std::fabs(d.w) + std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
-    if (std::fabs(dot(r, r) - T(1)) <= e4 && std::fabs(dot(r, d)) <= e4 * d1) {
+    const T e4 = T(4) * detail::math::epsilon<T>;
+    const T d1 = detail::math::fabs(d.w) + detail::math::fabs(d.x) + detail::math::fabs(d.y) + detail::math::fabs(d.z);
+    if (detail::math::fabs(dot(r, r) - T(1)) <= e4 && detail::math::fabs(dot(r, d)) <= e4 * d1) {
         return a;
     }
 #endif

@@ -8,7 +8,7 @@
 /// Common rules:
 /// - shortest path: if r_A . r_B < 0, B is replaced by -B (the same pose); when the dot is exactly
 ///   0 (relative rotation exactly pi, the direction is ambiguous) B is kept. The same rule in every
-///   interpolator, so their rotation parts agree. (The article has no sign test: ERRATA E8.)
+///   interpolator, so their rotation parts agree. (The article has no sign test: docs/errata.md E8.)
 /// - t outside [0, 1] extrapolates; it is not clamped and not checked.
 /// - inputs are unit (checked by DUALQUAT_ASSERT within Tolerance<T>::unit()); the output error
 ///   grows by about the inputs' unit defect.
@@ -270,8 +270,8 @@ inline namespace DUALQUAT_ABI {
 /// @pre q0, q1 unit.
 template <class T>
 [[nodiscard]] Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, scalar_t<T> t) {
-    DUALQUAT_ASSERT(std::fabs(dot(q0, q0) - T(1)) <= Tolerance<T>::unit() &&
-                        std::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
+    DUALQUAT_ASSERT(detail::math::fabs(dot(q0, q0) - T(1)) <= Tolerance<T>::unit() &&
+                        detail::math::fabs(dot(q1, q1) - T(1)) <= Tolerance<T>::unit(),
                     "slerp: the quaternions must be unit; normalize() them");
     // q0 (q0* q1')^t = c q0 + S (q1 - w q0): the rotation of ScLERP, without the dual parts.
     using Q = detail::ScalarShape<T>;
@@ -302,7 +302,7 @@ template <class T>
 /// not at constant speed (for a 120 degree turn it is 27.8 degrees at t = 1/4, not 30).
 /// With the sign rule |r|^2 = 1 - 2 t (1 - t)(1 - r_A . r_B') >= 1/2 on [0, 1] and >= 1 outside,
 /// so it is never singular; outside [0, 1] it saturates (do not extrapolate with DLB).
-/// The article's Eq. (4) divides by zeta zeta*, which is not the norm (ERRATA E3, E4).
+/// The article's Eq. (4) divides by zeta zeta*, which is not the norm (docs/errata.md E3, E4).
 /// @pre a, b unit.
 template <class T>
 [[nodiscard]] DualQuaternion<T> dlb(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
@@ -312,7 +312,7 @@ template <class T>
 }
 
 /// @brief ScLERP, screw linear interpolation (Kavan et al., "Dual quaternions for rigid
-/// transformation blending", 2006; the article's Eq. (14) — its Eq. (5) is constant, ERRATA E5):
+/// transformation blending", 2006; the article's Eq. (14) — its Eq. (5) is constant, docs/errata.md E5):
 /// @f[ \mathrm{ScLERP}(A, B, t) = A\,(A^* B')^t @f]
 /// The body moves along the screw from A to B at constant twist: constant angular speed and
 /// constant speed along the axis. Bi-invariant; symmetric: sclerp(A, B, t) == sclerp(B, A, 1 - t).
@@ -335,7 +335,7 @@ template <class T>
 }
 
 /// @brief KenLERP (Kenwright): SEP and ScLERP blended by a bias beta, as the article's prose
-/// describes it (its Eq. (6) as printed gives ScLERP at beta = 0: ERRATA E6, E7), docs/math.md 5.4:
+/// describes it (its Eq. (6) as printed gives ScLERP at beta = 0: docs/errata.md E6, E7), docs/math.md 5.4:
 /// @f[ r(t) = \mathrm{SLERP}(r_A, r_B, t),\quad \vec t(t) = (1 - \beta)\,\vec t_{SEP}(t) + \beta\,\vec t_{ScLERP}(t),\quad \zeta = r + \varepsilon\tfrac12\,\vec t\,r @f]
 /// beta = 0 is SEP (decoupled), beta = 1 is ScLERP (coupled); beta in (0, 1) runs between the
 /// chord and the helical arc, beta > 1 pushes the path beyond the arc (the sideways bulge is beta

@@ -46,7 +46,7 @@ template <class T>
 /// tau: a half of a full turn about an unknown axis has no other answer.
 template <class T>
 [[nodiscard]] Vector3<T> full_turn_axis(const Vector3<T>& t) noexcept {
-    if (t.x == T(0) && t.y == T(0) && t.z == T(0)) {
+    if (is_zero(t.x) && is_zero(t.y) && is_zero(t.z)) {
         return {T(0), T(0), T(1)};
     }
     return unit_direction(t).unit;
@@ -62,16 +62,16 @@ template <class T>
     const Vector3<T> vd = vector_part(z.dual);
     const T w = z.real.w;
     const T wd = z.dual.w;
-    const T k = std::round(tau);
+    const T k = detail::math::round(tau);
     const T f = tau - k;  // exact
-    const T sign = std::fmod(k, T(2)) == T(0) ? T(1) : T(-1);
-    if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
+    const T sign = is_zero(detail::math::fmod(k, T(2))) ? T(1) : T(-1);
+    if (detail::is_zero(v.x) && detail::is_zero(v.y) && detail::is_zero(v.z)) {
         // r = -1: the translation is t = -2 v_d; screw (2 pi, |t|, l, 0) raised to tau. Read as
         // translation() does, so that NaN in w_d (0 for unit input) reaches the result.
         const Vector3<T> t = translation(z);
         const Vector3<T> l = full_turn_axis(t);
-        const T c = sign * std::cos(f * pi<T>);   // cos(tau pi)
-        const T sn = sign * std::sin(f * pi<T>);  // sin(tau pi)
+        const T c = sign * detail::math::cos(f * pi<T>);   // cos(tau pi)
+        const T sn = sign * detail::math::sin(f * pi<T>);  // sin(tau pi)
         const T h = tau * norm(t) / T(2);
         const Vector3<T> rv = sn * l;
         const Vector3<T> dv = (c * tau / T(2)) * t;
@@ -88,8 +88,8 @@ template <class T>
     Vector3<T> svd;
     T swd;
     Vector3<T> gv;
-    const T x = std::fmax(T(1), std::fabs(tau)) * delta;
-    if (f == T(0) && x < SeriesThreshold<T>::cancelling()) {
+    const T x = detail::math::fmax(T(1), detail::math::fabs(tau)) * delta;
+    if (is_zero(f) && x < SeriesThreshold<T>::cancelling()) {
         // Integer tau near a full turn: S = -sign S0(delta), G = sign G0(delta) with the
         // w >= 0 series of S and G in delta (exact identity, derived in docs/math.md §7 item 8).
         // power_scalars(s, -w, ...) evaluates S0(delta) and G0(delta) w_d (as cos delta = -w).
@@ -176,7 +176,7 @@ template <class T>
         }
         omega = a * v;
         u = a * vd + kwd * v;
-    } else if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
+    } else if (detail::is_zero(v.x) && detail::is_zero(v.y) && detail::is_zero(v.z)) {
         // r = -1: screw (2 pi, |t|, l, 0), log = (pi l, |t| l / 2) = (pi l, t / 2).
         const Vector3<T> t = translation(unit_dq);  // -2 v_d; NaN in w_d propagates
         omega = pi<T> * detail::full_turn_axis(t);
@@ -215,10 +215,10 @@ template <class T>
     const Vector3<T> rv = sc * omega;
     const Vector3<T> dv = sc * u + (c * ou) * omega;
     const DualQuaternion<T> pure = {{trig.cos, rv.x, rv.y, rv.z}, {-sc * ou, dv.x, dv.y, dv.z}};
-    if (a.real.w == T(0) && a.dual.w == T(0)) {
+    if (detail::is_zero(a.real.w) && detail::is_zero(a.dual.w)) {
         return pure;
     }
-    const T scale = std::exp(a.real.w);
+    const T scale = detail::math::exp(a.real.w);
     return {scale * pure.real, scale * (pure.dual + a.dual.w * pure.real)};
 }
 

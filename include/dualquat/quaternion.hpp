@@ -169,7 +169,8 @@ template <class T>
 /// Exact comparison (q and -q compare unequal: they are different quaternions).
 template <class T>
 [[nodiscard]] constexpr bool operator==(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
-    return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
+    return detail::equal(a.w, b.w) && detail::equal(a.x, b.x) && detail::equal(a.y, b.y) &&
+           detail::equal(a.z, b.z);
 }
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
@@ -191,7 +192,7 @@ template <class T>
 
 template <class T>
 [[nodiscard]] T norm(const Quaternion<T>& q) noexcept {
-    return std::sqrt(dot(q, q));
+    return detail::math::sqrt(dot(q, q));
 }
 
 /// @brief q / |q|.
@@ -200,22 +201,22 @@ template <class T>
 template <class T>
 [[nodiscard]] Quaternion<T> normalize(const Quaternion<T>& q) {
     const T n2 = dot(q, q);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) {
-        return (T(1) / std::sqrt(n2)) * q;
+    if (n2 >= detail::math::min_normal<T> && n2 <= detail::math::max_value<T>) {
+        return (T(1) / detail::math::sqrt(n2)) * q;
     }
     // |q|^2 underflows or overflows, or q is zero or not finite (n2 is NaN exactly when a
     // component is): divide by the largest component first, the result does not depend on a
     // positive scale factor. Division, not a reciprocal: 1 / m overflows for subnormal m.
-    const T m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
-                          std::fmax(std::fabs(q.y), std::fabs(q.z)));
-    const bool usable = !std::isnan(n2) && m > T(0) && m <= std::numeric_limits<T>::max();
+    const T m = detail::math::fmax(detail::math::fmax(detail::math::fabs(q.w), detail::math::fabs(q.x)),
+                          detail::math::fmax(detail::math::fabs(q.y), detail::math::fabs(q.z)));
+    const bool usable = !detail::math::isnan(n2) && m > T(0) && m <= detail::math::max_value<T>;
     DUALQUAT_ASSERT(usable, "normalize(Quaternion): the quaternion is zero or not finite");
     if (!usable) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+        const T nan = detail::math::quiet_nan<T>;
         return {nan, nan, nan, nan};
     }
     const Quaternion<T> s = {q.w / m, q.x / m, q.y / m, q.z / m};
-    return (T(1) / std::sqrt(dot(s, s))) * s;
+    return (T(1) / detail::math::sqrt(dot(s, s))) * s;
 }
 
 /// @brief q^-1 = q* / |q|^2 (any q != 0; for unit q prefer conjugate()).
@@ -225,7 +226,7 @@ template <class T>
     const T n2 = dot(q, q);
     DUALQUAT_ASSERT(n2 > T(0), "inverse(Quaternion): the quaternion is zero (or NaN)");
     if (!(n2 > T(0))) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+        const T nan = detail::math::quiet_nan<T>;
         return {nan, nan, nan, nan};
     }
     return (T(1) / n2) * conjugate(q);
@@ -243,19 +244,19 @@ template <class T>
 template <class T>
 [[nodiscard]] Quaternion<T> from_axis_angle(const Vector3<T>& axis, scalar_t<T> angle) {
     const T n2 = dot(axis, axis);
-    const bool usable = n2 > T(0) && n2 <= std::numeric_limits<T>::max();
+    const bool usable = n2 > T(0) && n2 <= detail::math::max_value<T>;
     DUALQUAT_ASSERT(usable, "from_axis_angle: the axis is zero or not finite");
     if (!usable) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+        const T nan = detail::math::quiet_nan<T>;
         return {nan, nan, nan, nan};
     }
     // A unit axis is used as it is (exactly: no rounding of a division by 1).
-    const Vector3<T> n = std::fabs(n2 - T(1)) <= T(4) * std::numeric_limits<T>::epsilon()
+    const Vector3<T> n = detail::math::fabs(n2 - T(1)) <= T(4) * detail::math::epsilon<T>
                              ? axis
                              : detail::unit_direction(axis).unit;
     const T h = T(angle) / T(2);
-    const T s = std::sin(h);
-    return {std::cos(h), s * n.x, s * n.y, s * n.z};
+    const T s = detail::math::sin(h);
+    return {detail::math::cos(h), s * n.x, s * n.y, s * n.z};
 }
 /// @brief from_axis_angle() with a braced axis, `from_axis_angle({0, 0, 1}, 0.3f)`: the
 /// precision is the angle's (float or double).

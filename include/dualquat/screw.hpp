@@ -40,11 +40,11 @@ template <class T>
 [[nodiscard]] DualQuaternion<T> from_screw(const ScrewParameters<T>& screw) {
     const Vector3<T>& l = screw.direction;
     const Vector3<T>& m = screw.moment;
-    DUALQUAT_ASSERT(std::fabs(dot(l, l) - T(1)) <= Tolerance<T>::unit(),
+    DUALQUAT_ASSERT(detail::math::fabs(dot(l, l) - T(1)) <= Tolerance<T>::unit(),
                     "from_screw: the direction must be a unit vector");
     const T h = screw.angle / T(2);
-    const T c = std::cos(h);  // glibc's sincos is as fast here: not in a dependency chain
-    const T s = std::sin(h);
+    const T c = detail::math::cos(h);  // glibc's sincos is as fast here: not in a dependency chain
+    const T s = detail::math::sin(h);
     const T half_d = screw.distance / T(2);
     const Vector3<T> rv = s * l;
     const Vector3<T> dv = s * m + (half_d * c) * l;
@@ -59,7 +59,7 @@ template <class T>
 
 /// @brief The screw parameters of a unit dual quaternion, by the robust route of docs/math.md §3
 /// (not the article's K(11): its acos loses half the digits near w = 1 and its divisions by
-/// sin(theta/2) are 0/0 for a pure translation, ERRATA E9). With s = |v| and t = translation:
+/// sin(theta/2) are 0/0 for a pure translation, docs/errata.md E9). With s = |v| and t = translation:
 /// @f[ \theta = 2\operatorname{atan2}(s, w),\quad \vec l = \vec v/s,\quad d = \vec t\cdot\vec l,\quad \vec m = \tfrac12\Big(\vec t\times\vec l + \frac{w}{s}\,(\vec t - d\,\vec l)\Big) @f]
 ///
 /// The angle is that of this element, in [0, 2 pi]: -zeta gives (2 pi - theta, -d, -l, -m), the
@@ -81,7 +81,7 @@ template <class T>
     const Vector3<T> t = translation(unit_dq);
     const Vector3<T> zero = {T(0), T(0), T(0)};
     if (v == zero) {
-        const T angle = std::atan2(T(0), w) * T(2);  // 0 for w = 1, 2 pi for w = -1
+        const T angle = detail::math::atan2(T(0), w) * T(2);  // 0 for w = 1, 2 pi for w = -1
         if (t == zero) {
             return {angle, T(0), {T(0), T(0), T(1)}, zero};
         }
@@ -91,7 +91,7 @@ template <class T>
     const T s2 = dot(v, v);
     if (detail::squared_norm_in_safe_range(s2)) {
         // |v| above ~1e-154 (double): 1 / s and (w / s) t_perp are finite, one division.
-        const T s = std::sqrt(s2);
+        const T s = detail::math::sqrt(s2);
         const T inv_s = T(1) / s;
         const Vector3<T> l = inv_s * v;
         const T d = dot(t, l);
@@ -110,7 +110,7 @@ template <class T>
     const T d = dot(t, l);
     const Vector3<T> t_perp = t - d * l;
     const Vector3<T> m = T(0.5) * (cross(t, l) + (w * t_perp) / s);
-    return {T(2) * std::atan2(s, w), d, l, m};
+    return {T(2) * detail::math::atan2(s, w), d, l, m};
 }
 
 }  // namespace DUALQUAT_ABI

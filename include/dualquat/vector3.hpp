@@ -51,7 +51,7 @@ template <class T>
 /// Exact comparison. For a tolerance, compare `norm(a - b)` yourself.
 template <class T>
 [[nodiscard]] constexpr bool operator==(const Vector3<T>& a, const Vector3<T>& b) noexcept {
-    return a.x == b.x && a.y == b.y && a.z == b.z;
+    return detail::equal(a.x, b.x) && detail::equal(a.y, b.y) && detail::equal(a.z, b.z);
 }
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const Vector3<T>& a, const Vector3<T>& b) noexcept {
@@ -70,7 +70,7 @@ template <class T>
 /// functions that divide by a length use detail::unit_direction instead.
 template <class T>
 [[nodiscard]] T norm(const Vector3<T>& a) noexcept {
-    return std::sqrt(dot(a, a));
+    return detail::math::sqrt(dot(a, a));
 }
 
 }  // namespace DUALQUAT_ABI
@@ -87,7 +87,7 @@ struct Direction {
 };
 template <class T>
 [[nodiscard]] Direction<T> unit_direction(const Vector3<T>& a) noexcept {
-    const T m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+    const T m = detail::math::fmax(detail::math::fabs(a.x), detail::math::fmax(detail::math::fabs(a.y), detail::math::fabs(a.z)));
     const Vector3<T> s = a / m;  // largest component is +-1: no under/overflow below
     const T n = norm(s);
     return {s / n, m * n};

@@ -158,8 +158,8 @@ template <class T>
 [[nodiscard]] DUALQUAT_INLINE SinCos<T> sincos(T x) noexcept {
     SinCos<T> r = sincos_reduced(x);
     if (r.outside) {
-        r.sin = std::sin(x);
-        r.cos = std::cos(x);
+        r.sin = detail::math::sin(x);
+        r.cos = detail::math::cos(x);
     }
     return r;
 }

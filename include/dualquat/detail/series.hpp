@@ -36,7 +36,7 @@ struct SeriesThreshold {
 /// sin(x)/x, given sin(x).
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE T sinc(T x, T sin_x) noexcept {
-    if (std::fabs(x) < SeriesThreshold<T>::small()) {
+    if (detail::math::fabs(x) < SeriesThreshold<T>::small()) {
         const T x2 = x * x;
         return T(1) - x2 * T(1.0L / 6) + x2 * x2 * T(1.0L / 120);
     }
@@ -46,7 +46,7 @@ template <class T>
 /// (cos x - sinc x) / x^2, the dual-part factor of exp (docs/math.md 4.4), given cos x, sinc x.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE T exp_dual_factor(T x, T cos_x, T sinc_x) noexcept {
-    if (std::fabs(x) < SeriesThreshold<T>::cancelling()) {
+    if (detail::math::fabs(x) < SeriesThreshold<T>::cancelling()) {
         const T x2 = x * x;
         return T(-1.0L / 3) + x2 * (T(1.0L / 30) + x2 * (T(-1.0L / 840) + x2 * T(1.0L / 45360)));
     }
@@ -77,8 +77,8 @@ template <bool WithDual, class V>
     SinCos<V> sc = sincos_reduced(tp);
     if constexpr (std::is_floating_point_v<V>) {
         if (sc.outside) {
-            sc.sin = std::sin(tp);
-            sc.cos = std::cos(tp);
+            sc.sin = detail::math::sin(tp);
+            sc.cos = detail::math::cos(tp);
             sc.outside = false;
         }
     }

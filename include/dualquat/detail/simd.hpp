@@ -103,11 +103,11 @@ template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 }
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE T abs(T x) noexcept {
-    return std::fabs(x);
+    return detail::math::fabs(x);
 }
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE T sqrt(T x) noexcept {
-    return std::sqrt(x);
+    return detail::math::sqrt(x);
 }
 [[nodiscard]] DUALQUAT_INLINE bool any(bool m) noexcept { return m; }
 [[nodiscard]] DUALQUAT_INLINE bool lane(bool m, std::size_t) noexcept { return m; }

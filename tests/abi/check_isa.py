@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Issue "Reliability, round 2", item 2: no VEX-encoded (AVX) instruction is reachable from the
+baseline (SSE2) translation units of the ABI test program. Disassembles the executable, follows
+the calls from the baseline files' functions (abi_test::plain_*, abi_test::default_*)
+through every function of the program, transitively (not into the shared libraries), and fails
+on any AVX instruction (a v-prefixed mnemonic) met on the way. Without the per-configuration
+names the linker keeps one copy of a library function, possibly the -mavx2 file's, and the
+baseline code calls it."""
+import re
+import subprocess
+import sys
+
+exe = sys.argv[1]
+out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", "-C", exe], check=True,
+                     capture_output=True, text=True).stdout
+func = None
+funcs = {}
+for line in out.splitlines():
+    m = re.match(r"^[0-9a-f]+ <(.*)>:$", line)
+    if m:
+        func = m.group(1)
+        funcs[func] = []
+    elif func is not None and "\t" in line:
+        funcs[func].append(line.split("\t", 1)[1].strip())
+
+roots = [f for f in funcs if re.match(r"abi_test::(plain|default)_", f)]
+seen = set()
+stack = list(roots)
+bad = []
+while stack:
+    f = stack.pop()
+    if f in seen or f not in funcs:
+        continue
+    seen.add(f)
+    for ins in funcs[f]:
+        parts = ins.split()
+        mnemonic = parts[0] if parts else ""
+        if mnemonic.startswith("v") and mnemonic not in ("verr", "verw"):
+            bad.append(f"{f}: {ins}")
+        m = re.search(r"(?:call|jmp)\w*\s+[0-9a-f]+ <(.*)>$", ins)
+        if m and "@plt" not in m.group(1):
+            target = re.sub(r"\+0x[0-9a-f]+$", "", m.group(1))
+            stack.append(target)
+print(f"{len(roots)} baseline entry points, {len(seen)} functions reachable from them")
+if len(roots) < 5:
+    print("FAILED: the baseline entry points are missing")
+    sys.exit(1)
+for b in bad[:20]:
+    print("FAILED, AVX instruction reachable from baseline code:", b)
+sys.exit(1 if bad else 0)

@@ -1,0 +1,19 @@
+#include <dualquat/batch.hpp>
+#include <dualquat/dualquat.hpp>
+
+#include "poses.hpp"
+
+namespace abi_test {
+bool avx2_available() {
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+DQ avx2_normalize(const DQ& z) { return dualquat::normalize(z); }
+DQ avx2_dlb(const DQ& a, const DQ& b, double t) { return dualquat::dlb(a, b, t); }
+DQf avx2_batch_sclerp(const DQf& a, const DQf& b, float t) {
+    DQf as[13] = {a, a, a, a, a, a, a, a, a, a, a, a, a};
+    DQf bs[13] = {b, b, b, b, b, b, b, b, b, b, b, b, b};
+    DQf out[13];
+    dualquat::batch::sclerp(as, bs, t, out, 13);
+    return out[12];
+}
+}  // namespace abi_test

@@ -1,0 +1,14 @@
+#include <dualquat/batch.hpp>
+#include <dualquat/dualquat.hpp>
+
+#include "poses.hpp"
+
+namespace abi_test {
+DQ default_normalize(const DQ& z) { return dualquat::normalize(z); }
+DQ default_dlb(const DQ& a, const DQ& b, double t) { return dualquat::dlb(a, b, t); }
+DQf default_batch_sclerp(const DQf& a, const DQf& b, float t) {
+    DQf as[5] = {a, a, a, a, a}, bs[5] = {b, b, b, b, b}, out[5];
+    dualquat::batch::sclerp(as, bs, t, out, 5);
+    return out[4];
+}
+}  // namespace abi_test

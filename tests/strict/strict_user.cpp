@@ -1,0 +1,62 @@
+// A user's translation unit under strict warnings (tests/CMakeLists.txt: -Werror and the flags of
+// issue "One source for each formula"), with the headers included by plain -I, as
+// add_subdirectory, FetchContent or a copied include/ directory give them: every public function
+// instantiated for float and double, so that a warning in any header breaks the build.
+
+#include <array>
+#include <cstddef>
+#include <cstdio>
+#include <vector>
+
+#include <dualquat/batch.hpp>
+#include <dualquat/dualquat.hpp>
+
+namespace {
+
+template <class T>
+int use_everything() {
+    namespace dq = dualquat;
+    const dq::Quaternion<T> r = dq::from_axis_angle(dq::Vector3<T>{0, 0, 1}, 0.3);
+    const dq::Quaternion<T> r2 = dq::from_axis_angle({1, 2, 3}, T(1.2));
+    const dq::DualQuaternion<T> a = dq::from_rotation_translation(r, dq::Vector3<T>{1, 2, 3});
+    const dq::DualQuaternion<T> b = dq::from_rotation_translation(r2, dq::Vector3<T>{-4, 5, 6});
+    const dq::DualQuaternion<T> s[] = {
+        dq::sclerp(a, b, 0.3),   dq::seplerp(a, b, 0.3), dq::dlb(a, b, 0.3),
+        dq::kenlerp(a, b, 0.3, 2), dq::pow(a, 0.5),      dq::exp(dq::log(a)),
+        dq::normalize(2 * a),    a * b,                  dq::inverse(a),
+        dq::conjugate(a),        dq::from_matrix(dq::to_matrix(a)),
+        dq::from_screw(dq::to_screw(a))};
+    int ok = 0;
+    for (const auto& z : s) ok += dq::is_unit(z) ? 1 : 0;
+    ok += a == b ? 1 : 0;
+    ok += a != b ? 1 : 0;
+    ok += dq::try_normalize(a).has_value() ? 1 : 0;
+    const dq::Vector3<T> p = dq::transform_point(a, dq::Vector3<T>{1, 0, 0});
+    const dq::Vector3<T> v = dq::transform_vector(a, dq::Vector3<T>{1, 0, 0});
+    ok += p == v ? 1 : 0;
+    const dq::Quaternion<T> q = dq::slerp(r, r2, 0.25);
+    ok += q == r ? 1 : 0;
+    const dq::DualNumber<T> n = dq::norm(a);
+    ok += n == dq::DualNumber<T>{T(1), T(0)} ? 1 : 0;
+
+    std::vector<dq::DualQuaternion<T>> as(13, a), bs(13, b), out(13);
+    std::vector<T> t(13, T(0.25));
+    dq::batch::sclerp(as.data(), bs.data(), t.data(), out.data(), as.size());
+    dq::batch::seplerp(as.data(), bs.data(), 0.5, out.data(), as.size());
+    dq::batch::dlb(as.data(), bs.data(), t.data(), out.data(), as.size());
+    dq::batch::kenlerp(as.data(), bs.data(), t.data(), 2, out.data(), as.size());
+    dq::batch::normalize(as.data(), out.data(), as.size());
+    std::vector<dq::Vector3<T>> pts(13, p), pout(13);
+    dq::batch::transform_point(a, pts.data(), pout.data(), pts.size());
+    dq::batch::transform_point(as.data(), pts.data(), pout.data(), pts.size());
+    for (const auto& z : out) ok += dq::is_unit(z) ? 1 : 0;
+    return ok;
+}
+
+}  // namespace
+
+int main() {
+    const int n = use_everything<float>() + use_everything<double>();
+    std::printf("%d\n", n);
+    return n > 0 ? 0 : 1;
+}
