@@ -300,8 +300,8 @@ struct DlbOp {
 /// V's lanes of elements from i: the kernel, then the fixup lanes recomputed into a copy before
 /// anything is stored (so the output may be one of the inputs).
 template <class V, class Op, class In, class Out, class TAt>
-DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t,
-                                const TAt& t_at, const Out& out, std::size_t i) {
+DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t, const TAt& t_at,
+                                const Out& out, std::size_t i) {
     using T = simd::value_t<V>;
     constexpr std::size_t N = simd::lane_traits<V>::size;
     const LanePoses<V> r = op.lanes(a.template load<V>(i), b.template load<V>(i), t);
@@ -659,7 +659,8 @@ template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
              scalar_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared, out, n);
+    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared,
+                         out, n);
 }
 /// @brief kenlerp on eight component arrays, t per element.
 template <class T>
@@ -674,7 +675,8 @@ void kenlerp(detail::type_identity_t<Components<const T>> a,
              detail::type_identity_t<Components<const T>> b, scalar_t<T> t, scalar_t<T> beta,
              Components<T> out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared, out, n);
+    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared,
+                         out, n);
 }
 
 /// @brief out[i] = normalize(in[i]) for i < n (dual_quaternion.hpp).
@@ -707,8 +709,7 @@ void transform_point(const DualQuaternion<T>& pose, const Vector3<T>* p, Vector3
     DUALQUAT_ASSERT(n == 0 || (p && out), "batch::transform_point: null pointer");
     using V = detail::ShortLanes<T>;
     const DualQuaternion<V> z = detail::splat_pose<V>(pose);
-    detail::transform_loop<V>(
-        [&z](std::size_t, std::size_t = 0) noexcept { return z; }, p, out, n);
+    detail::transform_loop<V>([&z](std::size_t, std::size_t = 0) noexcept { return z; }, p, out, n);
 }
 
 /// @brief out[i] = transform_point(pose[i], p[i]) for i < n: one pose per point.
@@ -717,14 +718,13 @@ template <class T>
 void transform_point(const DualQuaternion<T>* pose, const Vector3<T>* p, Vector3<T>* out,
                      std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (pose && p && out), "batch::transform_point: null pointer");
-    detail::transform_loop<detail::ShortLanes<T>>(
-        detail::PosesAt<detail::ShortLanes<T>, T>{pose}, p, out, n);
+    detail::transform_loop<detail::ShortLanes<T>>(detail::PosesAt<detail::ShortLanes<T>, T>{pose},
+                                                  p, out, n);
 }
 
 }  // namespace DUALQUAT_ABI
 }  // namespace batch
 
 }  // namespace dualquat
-
 
 #endif  // DUALQUAT_BATCH_HPP

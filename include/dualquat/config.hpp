@@ -49,8 +49,8 @@
 /// every function, scalar and batch, runs plain C++ on plain members. Without it, GCC >= 12 and
 /// Clang >= 14 on x86 use vector registers (SSE2 at plain -O2, AVX / AVX2 / AVX-512 when your
 /// -m flags enable them); other compilers and targets get the plain code anyway.
-#if !defined(DUALQUAT_NO_SIMD) && defined(__SSE2__) &&                 \
-    ((defined(__clang__) && __clang_major__ >= 14) ||                  \
+#if !defined(DUALQUAT_NO_SIMD) && defined(__SSE2__) &&                \
+    ((defined(__clang__) && __clang_major__ >= 14) ||                 \
      (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12)) && \
     !defined(__CUDACC__)
 #define DUALQUAT_SIMD 1
@@ -98,9 +98,8 @@
 /// for SSE2, or one calling convention's helper from the other's caller. The types
 /// (`DualQuaternion<T>` and the rest) are outside it and keep one name in every configuration,
 /// so your own functions taking them link across such files.
-#define DUALQUAT_ABI                                                                  \
-    DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, \
-                  DUALQUAT_ABI_MATH)
+#define DUALQUAT_ABI \
+    DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, DUALQUAT_ABI_MATH)
 
 // Forced inlining of the kernels' building blocks, only when optimizing: at -O0 (debug
 // builds, sanitizers) it only multiplies compile time and memory.
@@ -149,25 +148,25 @@ inline namespace DUALQUAT_ABI {
 namespace math {
 
 #if defined(__GNUC__) || defined(__clang__)
-#define DUALQUAT_MATH_1(name)                                                     \
-    template <class T>                                                            \
-    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept {                          \
-        if constexpr (std::is_same_v<T, float>) {                                 \
-            return __builtin_##name##f(x);                                        \
-        } else {                                                                  \
-            static_assert(std::is_same_v<T, double>, "float or double");          \
-            return __builtin_##name(x);                                           \
-        }                                                                         \
+#define DUALQUAT_MATH_1(name)                                            \
+    template <class T>                                                   \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept {                 \
+        if constexpr (std::is_same_v<T, float>) {                        \
+            return __builtin_##name##f(x);                               \
+        } else {                                                         \
+            static_assert(std::is_same_v<T, double>, "float or double"); \
+            return __builtin_##name(x);                                  \
+        }                                                                \
     }
-#define DUALQUAT_MATH_2(name)                                                     \
-    template <class T>                                                            \
-    [[nodiscard]] DUALQUAT_MEMBER T name(T x, T y) noexcept {                     \
-        if constexpr (std::is_same_v<T, float>) {                                 \
-            return __builtin_##name##f(x, y);                                     \
-        } else {                                                                  \
-            static_assert(std::is_same_v<T, double>, "float or double");          \
-            return __builtin_##name(x, y);                                        \
-        }                                                                         \
+#define DUALQUAT_MATH_2(name)                                            \
+    template <class T>                                                   \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x, T y) noexcept {            \
+        if constexpr (std::is_same_v<T, float>) {                        \
+            return __builtin_##name##f(x, y);                            \
+        } else {                                                         \
+            static_assert(std::is_same_v<T, double>, "float or double"); \
+            return __builtin_##name(x, y);                               \
+        }                                                                \
     }
 template <class T>
 [[nodiscard]] DUALQUAT_MEMBER bool isfinite(T x) noexcept {
@@ -194,15 +193,15 @@ template <class T>
     }
 }
 #else
-#define DUALQUAT_MATH_1(name)                                \
-    template <class T>                                       \
-    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept {     \
-        return std::name(x);                                 \
+#define DUALQUAT_MATH_1(name)                            \
+    template <class T>                                   \
+    [[nodiscard]] DUALQUAT_MEMBER T name(T x) noexcept { \
+        return std::name(x);                             \
     }
-#define DUALQUAT_MATH_2(name)                                \
-    template <class T>                                       \
+#define DUALQUAT_MATH_2(name)                                 \
+    template <class T>                                        \
     [[nodiscard]] DUALQUAT_MEMBER T name(T x, T y) noexcept { \
-        return std::name(x, y);                              \
+        return std::name(x, y);                               \
     }
 template <class T>
 [[nodiscard]] DUALQUAT_MEMBER bool isfinite(T x) noexcept {
@@ -285,10 +284,9 @@ template <class T>
 template <class T>
 struct ScalarArg {
     T value;
-    template <class S,
-              std::enable_if_t<(std::is_arithmetic_v<S> && !std::is_same_v<S, bool>) ||
-                                   std::is_same_v<S, T>,
-                               int> = 0>
+    template <class S, std::enable_if_t<(std::is_arithmetic_v<S> && !std::is_same_v<S, bool>) ||
+                                            std::is_same_v<S, T>,
+                                        int> = 0>
     DUALQUAT_MEMBER constexpr ScalarArg(S s) noexcept  // NOLINT(google-explicit-constructor)
         : value(static_cast<T>(s)) {}
     // NOLINTNEXTLINE(google-explicit-constructor): the point

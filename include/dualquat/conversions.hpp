@@ -24,8 +24,8 @@ inline namespace DUALQUAT_ABI {
 /// @f[ \zeta = r + \varepsilon\,\tfrac12\,t\,r,\qquad \tfrac12 t r = \big(-\tfrac12\,\vec t\cdot\vec v,\; \tfrac12(w\,\vec t + \vec t\times\vec v)\big) @f]
 /// @pre |unit_r| = 1 (the result is unit exactly when r is).
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> from_rotation_translation(const Quaternion<T>& unit_r,
-                                                                    const Vector3<T>& t) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> from_rotation_translation(
+    const Quaternion<T>& unit_r, const Vector3<T>& t) noexcept {
     const Vector3<T> v = vector_part(unit_r);
     const Vector3<T> vd = T(0.5) * (unit_r.w * t + cross(t, v));
     return {unit_r, {T(-0.5) * dot(t, v), vd.x, vd.y, vd.z}};
@@ -52,7 +52,8 @@ template <class T>
 /// @brief The translation @f$ t = \operatorname{vec}(2\,d\,r^*) = 2\,(w\,\vec v_d - w_d\,\vec v + \vec v\times\vec v_d) @f$.
 /// @pre zeta unit. (For a zeta with |r| != 1, normalize first: docs/errata.md E11.)
 template <class T>
-[[nodiscard]] constexpr Vector3<T> translation(const DualQuaternion<T>& unit_dq) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> translation(
+    const DualQuaternion<T>& unit_dq) noexcept {
     const Quaternion<T>& r = unit_dq.real;
     const Quaternion<T>& d = unit_dq.dual;
     const Vector3<T> v = vector_part(r);
@@ -66,8 +67,8 @@ template <class T>
 /// (R x = x + 2 v x (v x x + w x) and t = 2 (w v_d - w_d v + v x v_d) share one cross product.)
 /// @pre zeta unit.
 template <class T>
-[[nodiscard]] constexpr Vector3<T> transform_point(const DualQuaternion<T>& unit_dq,
-                                                   const Vector3<T>& p) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> transform_point(const DualQuaternion<T>& unit_dq,
+                                                                   const Vector3<T>& p) noexcept {
     const Vector3<T> v = vector_part(unit_dq.real);
     const Vector3<T> vd = vector_part(unit_dq.dual);
     const auto& w = unit_dq.real.w;
@@ -78,8 +79,8 @@ template <class T>
 /// @brief x' = R x: directions and normals are rotated, never translated.
 /// @pre zeta unit.
 template <class T>
-[[nodiscard]] constexpr Vector3<T> transform_vector(const DualQuaternion<T>& unit_dq,
-                                                    const Vector3<T>& v) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> transform_vector(
+    const DualQuaternion<T>& unit_dq, const Vector3<T>& v) noexcept {
     return rotate(unit_dq.real, v);
 }
 

@@ -56,28 +56,29 @@ template <class T>
 }
 
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator+(const DualQuaternion<T>& a,
-                                                    const DualQuaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator+(
+    const DualQuaternion<T>& a, const DualQuaternion<T>& b) noexcept {
     return {a.real + b.real, a.dual + b.dual};
 }
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator-(const DualQuaternion<T>& a,
-                                                    const DualQuaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator-(
+    const DualQuaternion<T>& a, const DualQuaternion<T>& b) noexcept {
     return {a.real - b.real, a.dual - b.dual};
 }
 /// -zeta: the same transform, the other sign.
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator-(const DualQuaternion<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator-(
+    const DualQuaternion<T>& a) noexcept {
     return {-a.real, -a.dual};
 }
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator*(scalar_t<T> s,
-                                                    const DualQuaternion<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(
+    scalar_t<T> s, const DualQuaternion<T>& a) noexcept {
     return {s * a.real, s * a.dual};
 }
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
-                                                    scalar_t<T> s) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
+                                                                    scalar_t<T> s) noexcept {
     return s * a;
 }
 
@@ -115,13 +116,14 @@ template <class T>
 /// @brief Quaternion conjugate @f$ \zeta^* = r^* + \varepsilon d^* @f$ (the article's conjugate 1).
 /// For a unit zeta this is the inverse transform. @f$ (\zeta_1\zeta_2)^* = \zeta_2^*\zeta_1^* @f$.
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> quaternion_conjugate(
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> quaternion_conjugate(
     const DualQuaternion<T>& a) noexcept {
     return {conjugate(a.real), conjugate(a.dual)};
 }
 /// Same as quaternion_conjugate(): the conjugate that inverts a unit dual quaternion.
 template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> conjugate(const DualQuaternion<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> conjugate(
+    const DualQuaternion<T>& a) noexcept {
     return quaternion_conjugate(a);
 }
 /// @brief Dual conjugate @f$ \bar\zeta = r - \varepsilon d @f$ (conjugate 2; rarely needed).
@@ -162,7 +164,8 @@ template <class T>
     const T n2 = dot(a.real, a.real);
     const T d2 = dot(a.dual, a.dual);
     const T scale = d2 > T(1) ? detail::math::sqrt(d2) : T(1);
-    return detail::math::fabs(n2 - T(1)) <= tolerance && detail::math::isfinite(n2) && detail::math::isfinite(d2) &&
+    return detail::math::fabs(n2 - T(1)) <= tolerance && detail::math::isfinite(n2) &&
+           detail::math::isfinite(d2) &&
            detail::math::fabs(dot(a.real, a.dual)) <= tolerance * scale;
 }
 
@@ -173,7 +176,8 @@ inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] bool is_finite(const Quaternion<T>& q) noexcept {
-    return detail::math::isfinite(q.w) && detail::math::isfinite(q.x) && detail::math::isfinite(q.y) && detail::math::isfinite(q.z);
+    return detail::math::isfinite(q.w) && detail::math::isfinite(q.x) &&
+           detail::math::isfinite(q.y) && detail::math::isfinite(q.z);
 }
 
 template <class T>
@@ -233,8 +237,9 @@ template <class T>
 [[nodiscard]] DUALQUAT_NOINLINE DualQuaternion<T> normalize_rescaled(
     const DualQuaternion<T>& a) noexcept {
     const Quaternion<T>& r = a.real;
-    const T m = detail::math::fmax(detail::math::fmax(detail::math::fabs(r.w), detail::math::fabs(r.x)),
-                          detail::math::fmax(detail::math::fabs(r.y), detail::math::fabs(r.z)));
+    const T m =
+        detail::math::fmax(detail::math::fmax(detail::math::fabs(r.w), detail::math::fabs(r.x)),
+                           detail::math::fmax(detail::math::fabs(r.y), detail::math::fabs(r.z)));
     // Division, not (1 / m) *: the reciprocal overflows for subnormal m.
     const DualQuaternion<T> z = {{r.w / m, r.x / m, r.y / m, r.z / m},
                                  {a.dual.w / m, a.dual.x / m, a.dual.y / m, a.dual.z / m}};
@@ -286,7 +291,8 @@ template <class T>
     // point anyway and this test would cost every call.)
     const Quaternion<T>& d = a.dual;
     const T e4 = T(4) * detail::math::epsilon<T>;
-    const T d1 = detail::math::fabs(d.w) + detail::math::fabs(d.x) + detail::math::fabs(d.y) + detail::math::fabs(d.z);
+    const T d1 = detail::math::fabs(d.w) + detail::math::fabs(d.x) + detail::math::fabs(d.y) +
+                 detail::math::fabs(d.z);
     if (detail::math::fabs(dot(r, r) - T(1)) <= e4 && detail::math::fabs(dot(r, d)) <= e4 * d1) {
         return a;
     }

@@ -55,24 +55,27 @@ struct ScrewPrep {
     shape_lanes_t<Q> s, wd;  // |Q1|; w_d (0 without the dual part)
 };
 
+/// d without its component along r, in the lanes of `where` (elsewhere d exactly).
+template <class Q, class M>
+[[nodiscard]] DUALQUAT_INLINE Q remove_along(const Q& r, const Q& d, const M& where) noexcept {
+    using L = shape_lanes_t<Q>;
+    return d - (from_lanes<Q>(simd::flag<L>(where)) * (dot4(r, d) / dot4(r, r))) * r;
+}
+
 /// Q1 = r_B - w r_A, w = r_A . r_B.
 template <class Q, class L>
 [[nodiscard]] DUALQUAT_INLINE Q screw_q1(const Pose<Q>& a, const Pose<Q>& b,
                                          const shape_scalar_t<Q>& w, const L& t) noexcept {
     using T = simd::value_t<L>;
-    // r_B - w r_A is r_A (0, v_X) for a unit r_A. A unit defect e = 1 - |r_A|^2 (inside the
-    // precondition's tolerance) leaves w e r_A in it: a component along r_A that the power
-    // multiplies by about tau. For t in [0, 1] it pulls the result's norm between |r_A| and
-    // |r_B| (a defect shrinks call after call); extrapolating, it grows with |t| (float
-    // slerp(r, r, 1e4) was 1.2e-3 off the unit sphere). Beyond |t| = 2 the factor
-    // 1 + e = 2 - |r_A|^2 removes it to first order, so the output keeps the input's defect.
+    const Q q1 = b.r - w * a.r;
+    // r_B - w r_A is r_A (0, v_X) for a unit r_A, perpendicular to it. A unit defect
+    // e = 1 - |r_A|^2 (inside the precondition's tolerance) leaves w e r_A in it, and rounding
+    // about eps r_A: a component along r_A that the power multiplies by about tau. For t in
+    // [0, 1] it keeps the result's norm between |r_A| and |r_B| (a defect shrinks call after
+    // call); extrapolating it grows with |t| (float slerp(r, r, 1e4) was 1.2e-3 off the unit
+    // sphere). Beyond |t| = 2 it is removed, so the output keeps the input's defect.
     const auto far = simd::abs(t) > T(2);
-    if (simd::any(far)) {
-        const shape_scalar_t<Q> e =
-            from_lanes<Q>(simd::flag<L>(far)) * (from_lanes<Q>(simd::splat<L>(T(1))) - dot4(a.r, a.r));
-        return b.r - (w + w * e) * a.r;
-    }
-    return b.r - w * a.r;
+    return simd::any(far) ? remove_along(a.r, q1, far) : q1;
 }
 
 template <bool WithDual, class Q, class L>
@@ -111,13 +114,6 @@ template <class Q, class L>
     using T = simd::value_t<L>;
     const Q q2 = b.d - p.w * a.d + from_lanes<Q>((t - T(1)) * p.wd) * a.r;
     return (from_lanes<Q>(k.c) * a.d + from_lanes<Q>(k.S) * q2) - from_lanes<Q>(k.g) * p.q1;
-}
-
-/// d without its component along r, in the lanes of `where` (elsewhere d exactly).
-template <class Q, class M>
-[[nodiscard]] DUALQUAT_INLINE Q remove_along(const Q& r, const Q& d, const M& where) noexcept {
-    using L = shape_lanes_t<Q>;
-    return d - (from_lanes<Q>(simd::flag<L>(where)) * (dot4(r, d) / dot4(r, r))) * r;
 }
 
 /// Extrapolation multiplies the rounding of the inputs' r . d by about |t| (a float sclerp of
@@ -223,7 +219,8 @@ template <class Q, class L>
 
 /// A pose in the scalar shape, and back.
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE Pose<ScalarShape<T>> scalar_pose(const DualQuaternion<T>& z) noexcept {
+[[nodiscard]] DUALQUAT_INLINE Pose<ScalarShape<T>> scalar_pose(
+    const DualQuaternion<T>& z) noexcept {
     return {to_shape<ScalarShape<T>>(z.real), to_shape<ScalarShape<T>>(z.dual)};
 }
 template <class Q>
@@ -241,7 +238,8 @@ template <class Kernel, class T>
     const auto pb = scalar_pose(b);
     const auto p = screw_prepare<Kernel::with_dual>(pa, pb, t);
     const auto e = kernel.early(pa, pb, t);
-    return to_dual_quaternion(kernel.finish(pa, pb, p, screw_scalars<Kernel::with_dual>(p, t), t, e));
+    return to_dual_quaternion(
+        kernel.finish(pa, pb, p, screw_scalars<Kernel::with_dual>(p, t), t, e));
 }
 
 /// dlb() without its precondition check.

@@ -101,12 +101,17 @@ template <class T>
         gv = (sign * k0.g) * v;
     } else {
         // S = sn / s overflows for a subnormal s (float r = (-1, 1e-40, 0, 0)) where S v is
-        // representable: with l = v / s, S v = sn l, S v_d = sn (v_d / s), and
-        // g v = ((tau c s - sn w) (w_d / s) / s) l; divisions, not products with 1 / s.
+        // representable: with l = v / s, S v = sn l. In the dual part S v_d - G w_d v both terms
+        // grow like 1 / s and cancel along l: with v . v_d = -w w_d (r . d = 0),
+        //   S (v_d . l) l - G w_d s l = -(tau c w_d / s) l,
+        // so S v_d - g v = sn (v_d_perp / s) - tau c (w_d / s) l, v_d_perp = v_d - (v_d . l) l:
+        // only the part of the translation off the axis is amplified (as it must: the axis of a
+        // near-full turn is ill-determined), and no product with 1 / s.
         sv = sn * dir.unit;
-        svd = sn * Vector3<T>{vd.x / s, vd.y / s, vd.z / s};
+        const Vector3<T> vd_perp = vd - dot(vd, dir.unit) * dir.unit;
+        svd = sn * Vector3<T>{vd_perp.x / s, vd_perp.y / s, vd_perp.z / s};
         swd = sn * (wd / s);
-        gv = (((tau * c * s - sn * w) * (wd / s)) / s) * dir.unit;
+        gv = (tau * c * (wd / s)) * dir.unit;
     }
     const Vector3<T> dv = svd - gv;
     return {{c, sv.x, sv.y, sv.z}, {swd * tau, dv.x, dv.y, dv.z}};
@@ -186,13 +191,14 @@ template <class T>
         const detail::Direction<T> dir = detail::unit_direction(v);
         const T s = dir.length;
         const T phi = pi<T> - detail::atan2_first_quadrant(s, -w);
-        // With l = v / s: omega = phi l, K w_d v = ((phi w - s) (w_d / s) / s) l. Forming
-        // K w_d = (phi w - s) w_d / s^3 first overflows for tiny s (float: s ~ 1e-19 with a
-        // translation of 1e5) although the product with v, ~ |t| / s, is representable; and
-        // 1 / s overflows for a subnormal s: divisions throughout.
+        // With l = v / s: omega = phi l. In u = (phi / s) v_d + K w_d v, K = (phi w - s) / s^3,
+        // both terms grow like 1 / s and cancel along l (v . v_d = -w w_d):
+        //   (phi / s) (v_d . l) + K w_d s = -w_d / s,
+        // so u = phi (v_d_perp / s) - (w_d / s) l, v_d_perp = v_d - (v_d . l) l; divisions, as
+        // 1 / s overflows for a subnormal s.
         omega = phi * dir.unit;
-        u = phi * Vector3<T>{vd.x / s, vd.y / s, vd.z / s} +
-            (((phi * w - s) * (wd / s)) / s) * dir.unit;
+        const Vector3<T> vd_perp = vd - dot(vd, dir.unit) * dir.unit;
+        u = phi * Vector3<T>{vd_perp.x / s, vd_perp.y / s, vd_perp.z / s} - (wd / s) * dir.unit;
     }
     return {{T(0), omega.x, omega.y, omega.z}, {T(0), u.x, u.y, u.z}};
 }

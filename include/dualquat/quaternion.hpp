@@ -129,31 +129,33 @@ inline namespace DUALQUAT_ABI {
 
 /// The vector part (x, y, z).
 template <class T>
-[[nodiscard]] constexpr Vector3<T> vector_part(const Quaternion<T>& q) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> vector_part(const Quaternion<T>& q) noexcept {
     return {q.x, q.y, q.z};
 }
 
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator+(const Quaternion<T>& a,
-                                                const Quaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator+(const Quaternion<T>& a,
+                                                                const Quaternion<T>& b) noexcept {
     return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator-(const Quaternion<T>& a,
-                                                const Quaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator-(const Quaternion<T>& a,
+                                                                const Quaternion<T>& b) noexcept {
     return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator-(const Quaternion<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator-(const Quaternion<T>& a) noexcept {
     return {-a.w, -a.x, -a.y, -a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator*(scalar_t<T> s, const Quaternion<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(scalar_t<T> s,
+                                                                const Quaternion<T>& a) noexcept {
     const T k = s;
     return {k * a.w, k * a.x, k * a.y, k * a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a, scalar_t<T> s) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const Quaternion<T>& a,
+                                                                scalar_t<T> s) noexcept {
     return s * a;
 }
 
@@ -161,8 +163,8 @@ template <class T>
 /// @f[ q_1 q_2 = (w_1 w_2 - \vec v_1\cdot\vec v_2,\; w_1\vec v_2 + w_2\vec v_1 + \vec v_1\times\vec v_2) @f]
 /// As rotations, `a * b` applies b first.
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> operator*(const Quaternion<T>& a,
-                                                const Quaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const Quaternion<T>& a,
+                                                                const Quaternion<T>& b) noexcept {
     return detail::product(a, b);
 }
 
@@ -180,13 +182,14 @@ template <class T>
 /// 4-D dot product w_a w_b + v_a . v_b (the cosine of half the relative angle for unit input),
 /// summed as (w_a w_b + y_a y_b) + (x_a x_b + z_a z_b).
 template <class T>
-[[nodiscard]] constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr T dot(const Quaternion<T>& a,
+                                              const Quaternion<T>& b) noexcept {
     return detail::dot4(a, b);
 }
 
 /// q* = (w, -v). For a unit quaternion it is the inverse.
 template <class T>
-[[nodiscard]] constexpr Quaternion<T> conjugate(const Quaternion<T>& q) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> conjugate(const Quaternion<T>& q) noexcept {
     return {q.w, -q.x, -q.y, -q.z};
 }
 
@@ -207,8 +210,9 @@ template <class T>
     // |q|^2 underflows or overflows, or q is zero or not finite (n2 is NaN exactly when a
     // component is): divide by the largest component first, the result does not depend on a
     // positive scale factor. Division, not a reciprocal: 1 / m overflows for subnormal m.
-    const T m = detail::math::fmax(detail::math::fmax(detail::math::fabs(q.w), detail::math::fabs(q.x)),
-                          detail::math::fmax(detail::math::fabs(q.y), detail::math::fabs(q.z)));
+    const T m =
+        detail::math::fmax(detail::math::fmax(detail::math::fabs(q.w), detail::math::fabs(q.x)),
+                           detail::math::fmax(detail::math::fabs(q.y), detail::math::fabs(q.z)));
     const bool usable = !detail::math::isnan(n2) && m > T(0) && m <= detail::math::max_value<T>;
     DUALQUAT_ASSERT(usable, "normalize(Quaternion): the quaternion is zero or not finite");
     if (!usable) {
@@ -279,8 +283,8 @@ Quaternion<T> from_axis_angle(S, const Vector3<T>&) {
 /// @f[ \vec u = \vec q\times v + w\,v,\qquad R v = v + 2\,\vec q\times\vec u @f]
 /// (18 multiplications; equal to q v q* for unit q.)
 template <class T>
-[[nodiscard]] constexpr Vector3<T> rotate(const Quaternion<T>& unit_q,
-                                          const Vector3<T>& v) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotate(const Quaternion<T>& unit_q,
+                                                          const Vector3<T>& v) noexcept {
     const Vector3<T> q = vector_part(unit_q);
     const Vector3<T> u = cross(q, v) + unit_q.w * v;
     return v + T(2) * cross(q, u);

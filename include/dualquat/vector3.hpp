@@ -23,28 +23,33 @@ using Vector3d = Vector3<double>;
 inline namespace DUALQUAT_ABI {
 
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator+(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator+(const Vector3<T>& a,
+                                                             const Vector3<T>& b) noexcept {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator-(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator-(const Vector3<T>& a,
+                                                             const Vector3<T>& b) noexcept {
     return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator-(const Vector3<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator-(const Vector3<T>& a) noexcept {
     return {-a.x, -a.y, -a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator*(scalar_t<T> s, const Vector3<T>& a) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(scalar_t<T> s,
+                                                             const Vector3<T>& a) noexcept {
     return {s * a.x, s * a.y, s * a.z};
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator*(const Vector3<T>& a, scalar_t<T> s) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(const Vector3<T>& a,
+                                                             scalar_t<T> s) noexcept {
     return s * a;
 }
 /// Division by a scalar: IEEE semantics (s = 0 gives infinities or NaN, never a trap).
 template <class T>
-[[nodiscard]] constexpr Vector3<T> operator/(const Vector3<T>& a, scalar_t<T> s) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator/(const Vector3<T>& a,
+                                                             scalar_t<T> s) noexcept {
     return {a.x / s, a.y / s, a.z / s};
 }
 
@@ -59,11 +64,12 @@ template <class T>
 }
 
 template <class T>
-[[nodiscard]] constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class T>
-[[nodiscard]] constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> cross(const Vector3<T>& a,
+                                                         const Vector3<T>& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 /// Euclidean length. Squares may underflow below ~1e-154 (double) / 1e-19 (float); the
@@ -87,7 +93,9 @@ struct Direction {
 };
 template <class T>
 [[nodiscard]] Direction<T> unit_direction(const Vector3<T>& a) noexcept {
-    const T m = detail::math::fmax(detail::math::fabs(a.x), detail::math::fmax(detail::math::fabs(a.y), detail::math::fabs(a.z)));
+    const T m =
+        detail::math::fmax(detail::math::fabs(a.x),
+                           detail::math::fmax(detail::math::fabs(a.y), detail::math::fabs(a.z)));
     const Vector3<T> s = a / m;  // largest component is +-1: no under/overflow below
     const T n = norm(s);
     return {s / n, m * n};

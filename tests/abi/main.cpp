@@ -43,8 +43,7 @@ double distance(const Z& a, const Z& b) {
 int main() {
     const double theta = 1.1;
     // z: rotation by 0.7 about (0, 0.6, 0.8), translation (1, -2, 3).
-    const DQ z = {{std::cos(0.35), 0, 0.6 * std::sin(0.35), 0.8 * std::sin(0.35)},
-                  {0, 0, 0, 0}};
+    const DQ z = {{std::cos(0.35), 0, 0.6 * std::sin(0.35), 0.8 * std::sin(0.35)}, {0, 0, 0, 0}};
     const DQ zt = dualquat::from_rotation_translation(z.real, dualquat::Vector3d{1, -2, 3});
     const DQ z2 = {{2 * zt.real.w, 2 * zt.real.x, 2 * zt.real.y, 2 * zt.real.z},
                    {2 * zt.dual.w, 2 * zt.dual.x, 2 * zt.dual.y, 2 * zt.dual.z}};

@@ -4,9 +4,7 @@
 #include "poses.hpp"
 
 namespace abi_test {
-bool avx2_available() {
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
+bool avx2_available() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
 DQ avx2_normalize(const DQ& z) { return dualquat::normalize(z); }
 DQ avx2_dlb(const DQ& a, const DQ& b, double t) { return dualquat::dlb(a, b, t); }
 DQf avx2_batch_sclerp(const DQf& a, const DQf& b, float t) {

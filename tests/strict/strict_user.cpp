@@ -20,12 +20,18 @@ int use_everything() {
     const dq::Quaternion<T> r2 = dq::from_axis_angle({1, 2, 3}, T(1.2));
     const dq::DualQuaternion<T> a = dq::from_rotation_translation(r, dq::Vector3<T>{1, 2, 3});
     const dq::DualQuaternion<T> b = dq::from_rotation_translation(r2, dq::Vector3<T>{-4, 5, 6});
-    const dq::DualQuaternion<T> s[] = {
-        dq::sclerp(a, b, 0.3),   dq::seplerp(a, b, 0.3), dq::dlb(a, b, 0.3),
-        dq::kenlerp(a, b, 0.3, 2), dq::pow(a, 0.5),      dq::exp(dq::log(a)),
-        dq::normalize(2 * a),    a * b,                  dq::inverse(a),
-        dq::conjugate(a),        dq::from_matrix(dq::to_matrix(a)),
-        dq::from_screw(dq::to_screw(a))};
+    const dq::DualQuaternion<T> s[] = {dq::sclerp(a, b, 0.3),
+                                       dq::seplerp(a, b, 0.3),
+                                       dq::dlb(a, b, 0.3),
+                                       dq::kenlerp(a, b, 0.3, 2),
+                                       dq::pow(a, 0.5),
+                                       dq::exp(dq::log(a)),
+                                       dq::normalize(2 * a),
+                                       a * b,
+                                       dq::inverse(a),
+                                       dq::conjugate(a),
+                                       dq::from_matrix(dq::to_matrix(a)),
+                                       dq::from_screw(dq::to_screw(a))};
     int ok = 0;
     for (const auto& z : s) ok += dq::is_unit(z) ? 1 : 0;
     ok += a == b ? 1 : 0;

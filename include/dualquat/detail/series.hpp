@@ -112,9 +112,9 @@ template <bool WithDual, class V>
             // b = tau^2 - 4; g = G w_d, exactly 0 where w_d is (a pure translation: w_d = 0 and
             // tau (tau^2 - 1) may overflow).
             const V b = tp2 - T(4) * p2;  // (tau^2 - 4) phi^2
-            const V G = tau * (tau * tau - T(1)) *
-                        (T(-1.0L / 3) + b * T(1.0L / 30) -
-                         b * (T(3) * tp2 - T(20) * p2) * T(1.0L / 2520));
+            const V G =
+                tau * (tau * tau - T(1)) *
+                (T(-1.0L / 3) + b * T(1.0L / 30) - b * (T(3) * tp2 - T(20) * p2) * T(1.0L / 2520));
             const V g_series = select(simd::abs(wd) <= T(0), simd::splat<V>(T(0)), G * wd);
             g = select(x < SeriesThreshold<T>::cancelling(), g_series, g);
         }

@@ -357,9 +357,7 @@ struct Pack {
         return map2<Mask>(LessEq{}, a, b, Seq{});
     }
     friend DUALQUAT_INLINE Mask operator>(const Pack& a, const Pack& b) noexcept { return b < a; }
-    friend DUALQUAT_INLINE Mask operator>=(const Pack& a, const Pack& b) noexcept {
-        return b <= a;
-    }
+    friend DUALQUAT_INLINE Mask operator>=(const Pack& a, const Pack& b) noexcept { return b <= a; }
     friend DUALQUAT_INLINE Mask operator<(const Pack& a, T b) noexcept { return a < broadcast(b); }
     friend DUALQUAT_INLINE Mask operator<=(const Pack& a, T b) noexcept {
         return a <= broadcast(b);
@@ -473,9 +471,8 @@ template <class T, std::size_t W, std::size_t K>
                                                           PackMask<T, W, K>& q) noexcept {
     Pack<T, W, K> kd = x + round_magic<T>;
     opaque(kd);
-    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-        q.p[i] = __builtin_bit_cast(reg_bits_t<T, W>, kd.p[i]);
-    });
+    each<K>([&](auto i)
+                DUALQUAT_LAMBDA_INLINE { q.p[i] = __builtin_bit_cast(reg_bits_t<T, W>, kd.p[i]); });
     return kd - round_magic<T>;
 }
 template <class T, std::size_t W, std::size_t K>
