@@ -223,6 +223,235 @@ template <class T>
                                      Vector3<T>{m[12], m[13], m[14]});
 }
 
+// ---- conveniences (issue 15): one-call poses, axis-angle out, 3x3 and raw-array matrices,
+// float <-> double, comparison up to sign.
+
+/// @brief The pose "rotate by `angle` radians about `unit_axis`, then translate by `t`" in one
+/// call: from_rotation_translation(from_axis_angle(unit_axis, angle), t), x' = R x + t.
+/// @param unit_axis the rotation axis, right-handed, unit length.
+/// @param angle the rotation angle in radians (any value; angle + 2 pi gives -zeta).
+/// @param t the translation, applied after the rotation.
+/// @return the unit dual quaternion r + eps 1/2 t r.
+/// @pre |unit_axis| = 1 (within Tolerance<T>::unit()), as for from_axis_angle().
+template <class T>
+[[nodiscard]] DualQuaternion<T> from_axis_angle_translation(const Vector3<T>& unit_axis,
+                                                            scalar_t<T> angle,
+                                                            const Vector3<T>& t) {
+    return from_rotation_translation(from_axis_angle(unit_axis, angle), t);
+}
+
+/// @brief A rotation as a unit axis and an angle in [0, pi] (what to_axis_angle() returns).
+template <class T>
+struct AxisAngle {
+    Vector3<T> axis;  ///< unit length, right-handed
+    T angle;          ///< radians, in [0, pi]
+};
+
+using AxisAnglef = AxisAngle<float>;
+using AxisAngled = AxisAngle<double>;
+
+/// @brief The axis and angle of the rotation q, the inverse of from_axis_angle():
+/// @f[ \theta = 2\operatorname{atan2}(|\vec v|, |w|) \in [0, \pi],\qquad \hat n = \operatorname{sign}(w)\,\vec v / |\vec v| @f]
+/// (atan2, not 2 acos(w): acos loses half the digits near w = 1, docs/math.md §3.)
+///
+/// The result describes the rotation, not the element: q and -q give the same axis and angle
+/// (the sign of w is folded into the axis), and from_axis_angle(axis, angle) gives back q or -q.
+/// Both atan2 and v / |v| are invariant under a positive scale, so a non-unit q gives the axis
+/// and angle of normalize(q).
+/// @param q a rotation quaternion, any nonzero length.
+/// @return axis (unit) and angle in [0, pi].
+/// @note Degenerate cases, decided on v = 0 exactly (no tolerance, so nothing jumps):
+/// - identity (v = 0, also q = -1 and q = 0): angle 0, axis (0, 0, 1);
+/// - angle pi (w = 0): either axis is right (a half turn about n is one about -n); the axis is
+///   v / |v| as stored, so q and -q give opposite axes there, and only there;
+/// - tiny v (below 1e-154 in double): v is scaled by its largest component first, so the squares
+///   do not underflow and the angle keeps full relative precision.
+/// NaN in q gives NaN.
+template <class T>
+[[nodiscard]] AxisAngle<T> to_axis_angle(const Quaternion<T>& q) noexcept {
+    const Vector3<T> v = vector_part(q);
+    if (v == Vector3<T>{T(0), T(0), T(0)}) {
+        return {{T(0), T(0), T(1)}, T(0)};
+    }
+    // |v| = m |v / m| without under- or overflow of the squares, m the largest component. (A
+    // NaN component stays in v / m or makes m NaN: NaN reaches the result either way.)
+    const T m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    const Vector3<T> s = v / m;
+    const T ns = norm(s);  // in [1, sqrt 3]
+    const T sign = q.w < T(0) ? T(-1) : T(1);
+    // atan2(|v|, |w|), scaled on the side that cannot overflow: m ns for m <= 1, |w| / m above.
+    const T w = std::fabs(q.w);
+    const T half = m <= T(1) ? std::atan2(m * ns, w) : std::atan2(ns, w / m);
+    return {(sign / ns) * s, T(2) * half};
+}
+
+namespace detail {
+
+// max |X^T X - I| entry and the determinant of a column-major 3x3 block (the checks of
+// from_rotation_matrix()).
+template <class T>
+[[nodiscard]] T orthonormality_defect(const Matrix3<T>& x) noexcept {
+    T defect = T(0);
+    for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = i; j < 3; ++j) {
+            const T c =
+                x[3 * i] * x[3 * j] + x[3 * i + 1] * x[3 * j + 1] + x[3 * i + 2] * x[3 * j + 2];
+            const T e = std::fabs(c - (i == j ? T(1) : T(0)));
+            defect = std::isnan(e) || e > defect ? e : defect;
+        }
+    }
+    return defect;
+}
+template <class T>
+[[nodiscard]] constexpr T determinant(const Matrix3<T>& x) noexcept {
+    return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[3] * (x[1] * x[8] - x[2] * x[7]) +
+           x[6] * (x[1] * x[5] - x[2] * x[4]);
+}
+
+}  // namespace detail
+
+/// @brief The unit quaternion of a 3x3 rotation matrix, column-major: element (row i, column j)
+/// is `m[3 * j + i]` (the layout of glm::mat3 and OpenGL; for a row-major matrix pass its
+/// transpose, which is the inverse rotation otherwise).
+///
+/// Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
+/// Control 1(3), 1978): of the four equivalent formulas it uses the one of the largest of
+/// (trace, R00, R11, R22), so that the square root is of at least 1 and the divisor at least 1,
+/// with w = sqrt(1 + trace) / 2 for the trace branch:
+/// @f[ w = \tfrac12\sqrt{1 + R_{00} + R_{11} + R_{22}},\quad x = \frac{R_{21} - R_{12}}{4w},\quad y = \frac{R_{02} - R_{20}}{4w},\quad z = \frac{R_{10} - R_{01}}{4w} @f]
+/// and its cyclic counterparts. Exact (to rounding) at every angle, also at pi (trace = -1),
+/// where the trace formula alone divides by zero. The result has w >= 0 and |q| = 1 to rounding.
+/// @param column_major the rotation matrix, m[3 * col + row].
+/// @return the unit quaternion q with R(q) = m (of the two, the one with w >= 0).
+/// @pre m is orthonormal with determinant +1: max |m^T m - I| <= Tolerance<T>::unit() and
+/// det m > 0 (checked by DUALQUAT_ASSERT).
+/// @note Slightly non-orthonormal input (a defect delta below the tolerance: rounded or
+/// accumulated matrices) is accepted; the result is normalized, and its rotation is within
+/// O(delta) of the nearest rotation matrix. For matrices with scale, shear or larger errors use
+/// from_matrix(), which projects onto the nearest rotation first (polar decomposition). With
+/// checks off, a matrix outside the precondition gives some unit quaternion (NaN for NaN input).
+template <class T>
+[[nodiscard]] Quaternion<T> from_rotation_matrix(const std::array<T, 9>& column_major) {
+    DUALQUAT_ASSERT(detail::orthonormality_defect(column_major) <= Tolerance<T>::unit() &&
+                        detail::determinant(column_major) > T(0),
+                    "from_rotation_matrix: the matrix is not a rotation (orthonormal, det +1); "
+                    "use from_matrix() for matrices with scale or shear");
+    return detail::quaternion_from_rotation_matrix(column_major);
+}
+
+/// @brief from_matrix() of 16 scalars in memory, column-major (the layout of glm::mat4,
+/// OpenGL and to_matrix()): element (row i, column j) is `m[4 * j + i]`, the translation is
+/// m[12], m[13], m[14]. Takes `T[16]` arrays and `glm::value_ptr(mat)`.
+/// @param column_major pointer to 16 scalars.
+/// @return as from_matrix(const std::array<T, 16>&).
+/// @pre column_major points to 16 readable scalars (not null: checked); the preconditions of
+/// from_matrix(). With checks off a null pointer gives all-NaN.
+template <class T>
+[[nodiscard]] DualQuaternion<T> from_matrix(const T* column_major) {
+    DUALQUAT_ASSERT(column_major != nullptr, "from_matrix: null pointer");
+    if (column_major == nullptr) {
+        return detail::nan_dual_quaternion<T>();
+    }
+    std::array<T, 16> m{};
+    for (std::size_t i = 0; i < 16; ++i) {
+        m[i] = column_major[i];
+    }
+    return from_matrix(m);
+}
+
+/// @brief There is no `pose * point`: use transform_point() or transform_vector().
+///
+/// A Vector3 is a point, a direction or a translation (vector3.hpp), and a product cannot say
+/// which: a point is rotated and translated, a direction or normal only rotated. GLM's
+/// `dualquat * vec3` translates everything, so code ported from it would silently move normals.
+/// The two names make the choice visible; this deleted overload turns `pose * v` into a compile
+/// error that points here.
+template <class T>
+void operator*(const DualQuaternion<T>& pose, const Vector3<T>& v) = delete;
+
+/// @brief Float <-> double (or any precision the library supports) of a Vector3: each component
+/// static_cast to U. `cast<float>(v)` rounds to nearest; float to double is exact.
+/// Call it qualified, `dualquat::cast<float>(v)` (or after `using namespace dualquat`): in C++17
+/// a call with explicit template arguments finds a function by ADL only if a template of that
+/// name is visible.
+template <class U, class T>
+[[nodiscard]] constexpr Vector3<U> cast(const Vector3<T>& v) noexcept {
+    return {static_cast<U>(v.x), static_cast<U>(v.y), static_cast<U>(v.z)};
+}
+/// @brief cast() of a Quaternion, componentwise. Rounding to float leaves a unit defect of about
+/// float's epsilon, within Tolerance<float>::unit(); normalize() removes it.
+template <class U, class T>
+[[nodiscard]] constexpr Quaternion<U> cast(const Quaternion<T>& q) noexcept {
+    return {static_cast<U>(q.w), static_cast<U>(q.x), static_cast<U>(q.y), static_cast<U>(q.z)};
+}
+/// @brief cast() of a DualQuaternion, componentwise: the same pose, rounded.
+/// @note To float the result is unit to about float's epsilon, which is_unit() accepts. To
+/// double it keeps the float pose's unit defect (~1e-7), above double's Tolerance<double>::unit()
+/// (1.5e-8): `normalize(cast<double>(z))` before pow, log, to_screw or the interpolators.
+template <class U, class T>
+[[nodiscard]] constexpr DualQuaternion<U> cast(const DualQuaternion<T>& z) noexcept {
+    return {cast<U>(z.real), cast<U>(z.dual)};
+}
+/// @brief cast() of a DualNumber.
+template <class U, class T>
+[[nodiscard]] constexpr DualNumber<U> cast(const DualNumber<T>& n) noexcept {
+    return {static_cast<U>(n.real), static_cast<U>(n.dual)};
+}
+/// @brief cast() of an AxisAngle.
+template <class U, class T>
+[[nodiscard]] constexpr AxisAngle<U> cast(const AxisAngle<T>& a) noexcept {
+    return {cast<U>(a.axis), static_cast<U>(a.angle)};
+}
+/// @brief cast() of a 4x4 or 3x3 matrix (or any std::array of scalars), elementwise.
+template <class U, class T, std::size_t N>
+[[nodiscard]] constexpr std::array<U, N> cast(const std::array<T, N>& m) noexcept {
+    std::array<U, N> r{};
+    for (std::size_t i = 0; i < N; ++i) {
+        r[i] = static_cast<U>(m[i]);
+    }
+    return r;
+}
+
+/// @brief Are two rotations the same within `tolerance`, up to sign (q and -q are one rotation)?
+/// @f[ \min_{s=\pm1} |a - s\,b| \le tol @f]
+/// For unit quaternions |a - b| = 2 sin(phi / 4) with phi the angle of the rotation between
+/// them, so `tol` is about phi / 2: tol = 1e-6 accepts rotations up to about 2e-6 rad apart.
+/// @param tolerance absolute, on the 4-vector distance; for reference, float rounding leaves
+/// ~1e-7 and a chain of products a few times that (1e-5 float, 1e-12 double are typical).
+/// @return false if any component is NaN.
+template <class T>
+[[nodiscard]] bool approx_equal_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
+                                         scalar_t<T> tolerance) noexcept {
+    const Quaternion<T> b_near = dot(a, b) < T(0) ? -b : b;
+    const Quaternion<T> e = a - b_near;
+    return dot(e, e) <= T(tolerance) * T(tolerance);  // NaN compares false
+}
+
+/// @brief Are two unit dual quaternions the same rigid transform within `tolerance`, up to
+/// sign (zeta and -zeta are one pose)? Rotation and translation are compared separately:
+/// @f[ \min_{s=\pm1} |r_a - s\,r_b| \le tol,\qquad |t_a - t_b| \le tol\cdot\max(1, |t_a|, |t_b|) @f]
+/// So `tol` is an absolute bound on the rotations (about half the angle between them in
+/// radians, see approx_equal_rotation()) and a relative one on translations longer than 1 (a
+/// bound in your length unit below): tol = 1e-5 accepts 1e-5 m at |t| = 1 m and 10 m at
+/// |t| = 1e6 m, matching the error float arithmetic makes there. (The unit of length matters
+/// for |t| < 1: in millimetres a bound of 1e-5 is 1e-5 mm.)
+/// @param tolerance for typical use: 1e-5 float, 1e-12 double after a few operations.
+/// @return false if anything is NaN or infinite.
+/// @pre Unit inputs (translations are read as translation(), which assumes |r| = 1).
+/// @note operator== stays exact; this is the comparison for tests and for "has the pose
+/// changed?". It replaces the tests' approx_pose (not installed).
+template <class T>
+[[nodiscard]] bool approx_equal_pose(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
+                                     scalar_t<T> tolerance) noexcept {
+    const T tol = tolerance;
+    const Vector3<T> ta = translation(a), tb = translation(b);
+    const Vector3<T> dt = ta - tb;
+    // max(1, |t_a|, |t_b|)^2 as the larger squared length; compare squares (no square roots).
+    const T scale2 = std::fmax(T(1), std::fmax(dot(ta, ta), dot(tb, tb)));
+    return approx_equal_rotation(a.real, b.real, tol) && std::isfinite(scale2) &&
+           dot(dt, dt) <= tol * tol * scale2;
+}
+
 }  // namespace dualquat
 
 #endif  // DUALQUAT_CONVERSIONS_HPP

@@ -111,6 +111,14 @@ template <class T>
     return {T(2) * std::atan2(s, w), d, l, m};
 }
 
+/// @brief Float <-> double of screw parameters, each member static_cast to U (see the cast()
+/// of conversions.hpp).
+template <class U, class T>
+[[nodiscard]] constexpr ScrewParameters<U> cast(const ScrewParameters<T>& screw) noexcept {
+    return {static_cast<U>(screw.angle), static_cast<U>(screw.distance), cast<U>(screw.direction),
+            cast<U>(screw.moment)};
+}
+
 }  // namespace dualquat
 
 #endif  // DUALQUAT_SCREW_HPP
