@@ -74,7 +74,8 @@ def main(path):
         print(f"| {kernel} | {impl} | " + " | ".join(cells) + f" | {base_text} | {target_text} |")
     runs = f"Median of {reps} repetitions" if reps > 1 else "One run"
     print(f"\n{runs}, ns per operation on one core (ratio < 1: faster than the baseline). "
-          f"{ctx.get('dualquat_cpu', '?')}, {ctx.get('dualquat_compiler', '?')}, "
+          f"{ctx.get('dualquat_cpu', '?')} ({ctx.get('dualquat_isa', 'ISA not recorded')}), "
+          f"{ctx.get('dualquat_compiler', '?')}, "
           f"`{ctx.get('dualquat_flags', '?')}`, load average "
           f"{' '.join(f'{x:.2f}' for x in ctx.get('load_avg', []))}, {ctx.get('date', '?')}.")
 
