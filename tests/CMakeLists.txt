@@ -26,6 +26,14 @@ target_compile_definitions(dualquat_tests PRIVATE DUALQUAT_ASSERT_THROWS)
 # One CTest test per doctest TEST_CASE, discovered after each build.
 doctest_discover_tests(dualquat_tests PROPERTIES LABELS unit)
 
+# DUALQUAT_REPORT=1 prints the reference table once, each row once (no doctest MESSAGE copies).
+add_test(NAME reference.report_prints_each_row_once
+  COMMAND dualquat_tests "-tc=sclerp matches*,dlb matches*")
+set_tests_properties(reference.report_prints_each_row_once PROPERTIES
+  ENVIRONMENT DUALQUAT_REPORT=1 LABELS unit
+  PASS_REGULAR_EXPRESSION "\nsclerp +f64 +random +[0-9]+ "
+  FAIL_REGULAR_EXPRESSION "MESSAGE:;ERROR:;operation +prec.*operation +prec")
+
 # ---- the same library with DUALQUAT_DISABLE_ASSERTS: tests/policy_*.cpp, if any.
 file(GLOB _dq_policy_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/policy_*.cpp")
 if(_dq_policy_srcs)

@@ -441,32 +441,29 @@ void run_precision(const std::string& op, const char* prec, std::map<std::string
 
 using Table = std::map<std::string, std::map<std::string, Stat>>;  // prec -> category -> stat
 
+// The table of worst errors, one row per (operation, precision, category), printed once each
+// and only with DUALQUAT_REPORT set. (Not as doctest MESSAGEs too: those are always printed,
+// so every row appeared twice with the report and 1 800 lines without it.) The failures
+// themselves are reported by run_precision(), case by case.
 void report(const std::string& op, const Table& table) {
-    const bool print = std::getenv("DUALQUAT_REPORT") != nullptr;
-    if (print) {
+    if (std::getenv("DUALQUAT_REPORT") == nullptr) {
+        return;
+    }
+    static bool header_printed = false;
+    if (!header_printed) {
+        header_printed = true;
         std::printf("\n%-26s %-4s %-18s %6s %12s %9s %8s %6s  %s\n", "operation", "prec",
                     "category", "cases", "worst err", "err/eps", "allowed", "fails", "worst case");
     }
     for (const auto& [prec, cats] : table) {
         const real e = prec == "f32" ? eps<float>() : eps<double>();
         for (const auto& [cat, st] : cats) {
-            std::ostringstream msg;
-            msg.precision(3);
-            msg << op << " " << prec << " " << cat << ": " << st.n << " cases, worst error "
-                << static_cast<double>(st.worst) << " (" << static_cast<double>(st.worst / e)
-                << " eps) at cases.txt:" << st.worst_lineno << ", " << st.allowed
-                << " needed the unit-defect allowance, " << st.fails << " failed";
-            MESSAGE(msg.str());
-            if (print) {
-                std::printf("%-26s %-4s %-18s %6zu %12.3Le %9.2Lf %8zu %6zu  cases.txt:%zu\n",
-                            op.c_str(), prec.c_str(), cat.c_str(), st.n, st.worst, st.worst / e,
-                            st.allowed, st.fails, st.worst_lineno);
-            }
+            std::printf("%-26s %-4s %-18s %6zu %12.3Le %9.2Lf %8zu %6zu  cases.txt:%zu\n",
+                        op.c_str(), prec.c_str(), cat.c_str(), st.n, st.worst, st.worst / e,
+                        st.allowed, st.fails, st.worst_lineno);
         }
     }
-    if (print) {
-        std::fflush(stdout);
-    }
+    std::fflush(stdout);
 }
 
 void run_op(const std::string& op) {
