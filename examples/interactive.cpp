@@ -1,10 +1,12 @@
-// Writes one self-contained HTML page (argv[1], default interactive.html; open it in any
-// browser, no network needed) with sliders for t and KenLERP's beta and a toggle per method.
+// Writes one self-contained HTML page (argv[1]; default: interactive.html next to this
+// executable, i.e. in the build tree, never the current directory; open it in any browser, no
+// network needed) with sliders for t and KenLERP's beta and a toggle per method.
 // Every pose on the page is computed here, by dualquat, over a grid of t and beta and embedded
 // as data; the page's script only projects the precomputed points and draws them.
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <dualquat/dualquat.hpp>
@@ -57,7 +59,14 @@ extern const char* const page_script;
 }  // namespace
 
 int main(int argc, char** argv) {
-    const char* out = argc > 1 ? argv[1] : "interactive.html";
+    // Default: beside the executable (build/<preset>/examples/), so that running it from the
+    // source tree leaves no untracked file there.
+    std::string self = argc > 0 ? argv[0] : "";
+    const std::size_t slash = self.find_last_of('/');
+    const std::string default_out =
+        (slash == std::string::npos ? std::string(".") : self.substr(0, slash)) +
+        "/interactive.html";
+    const char* out = argc > 1 ? argv[1] : default_out.c_str();
     // The motion of the SVG example: from A (identity) by 150 deg about the vertical line through
     // (2, 0, 0) and 1.5 along it.
     const Pose a = Pose::identity();
@@ -113,9 +122,9 @@ const char* const page_head = R"html(<!DOCTYPE html>
 body { font: 14px Helvetica, Arial, sans-serif; margin: 16px; color: #222; background: #f4f4f4; }
 h1 { font-size: 20px; margin: 0 0 4px; }
 p.lead { margin: 0 0 12px; color: #444; max-width: 1180px; }
-#wrap { display: flex; gap: 16px; align-items: flex-start; }
-canvas { background: #fff; border: 1px solid #bbb; cursor: grab; }
-#controls { width: 390px; }
+#wrap { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
+canvas { background: #fff; border: 1px solid #bbb; cursor: grab; max-width: 100%; }
+#controls { width: 390px; max-width: 100%; box-sizing: border-box; }
 fieldset { border: 1px solid #bbb; background: #fff; margin: 0 0 10px; }
 label.row { display: block; margin: 6px 0; }
 input[type=range] { width: 100%; }
@@ -158,9 +167,18 @@ window.addEventListener('error', (e) => {
 });
 const N = 24;  // numbers per pose, see write_pose() in examples/interactive.cpp
 const canvas = document.getElementById('view'), g = canvas.getContext('2d');
-const W = 760, H = 680, dpr = window.devicePixelRatio || 1;  // CSS pixels; sharp on HiDPI
-canvas.style.width = W + 'px'; canvas.style.height = H + 'px';
-canvas.width = Math.round(W * dpr); canvas.height = Math.round(H * dpr);
+const dpr = window.devicePixelRatio || 1;  // sizes in CSS pixels; sharp on HiDPI
+let W = 760, H = 680;
+// At most 760 x 680, narrower when the window is (the side panel then wraps below the view,
+// instead of being clipped).
+function size() {
+  const avail = document.getElementById('wrap').clientWidth - 2;  // minus the border
+  W = Math.max(280, Math.min(760, avail));
+  H = Math.round(W * 680 / 760);
+  canvas.style.width = W + 'px'; canvas.style.height = H + 'px';
+  canvas.width = Math.round(W * dpr); canvas.height = Math.round(H * dpr);
+  fit = null;
+}
 const tSlider = document.getElementById('t'), betaSlider = document.getElementById('beta');
 tSlider.max = DATA.steps;
 betaSlider.max = DATA.beta.length - 1;
@@ -193,6 +211,7 @@ function view(p) {
   return [x, y * Math.sin(elev) + p[2] * Math.cos(elev)];
 }
 let fit = null;
+size();
 const box = [Infinity, -Infinity, Infinity, -Infinity];  // world x, y range of all poses
 for (const m of DATA.methods) for (const a of m.poses) for (let i = 0; i < a.length; i += 3) {
   if (i % N >= 15) continue;
@@ -233,12 +252,23 @@ function trace(m, bi, k, upto, color, width, dash) {  // path of point k over t 
   }
   g.stroke();
 }
-function frame(q, color, width) {
-  const o = q.slice(0, 3);
+// The body frame of pose q: its x, y, z axes, the line to the off-axis point, and a dot in the
+// method's colour at each axis tip. Methods that reach nearly the same pose (ScLERP, DLB and
+// KenLERP at beta = 1 differ by millimetres) would draw identical triads; each method's triad
+// is drawn at its own length (scale), so that nested triads stay apart, told by the tip dots.
+function frame(q, color, width, scale) {
+  const o = q.slice(0, 3), s = scale || 1;
+  const tip = (k) => o.map((v, i) => v + s * (q[k + i] - v));
   seg(o, q.slice(12, 15), color, width);
-  seg(o, q.slice(3, 6), '#d62728', width + 1);
-  seg(o, q.slice(6, 9), '#2ca02c', width + 1);
-  seg(o, q.slice(9, 12), '#1f4fd6', width + 1);
+  for (const [k, c] of [[3, '#d62728'], [6, '#2ca02c'], [9, '#1f4fd6']]) {
+    const t = tip(k);
+    seg(o, t, c, width + 1);
+    if (scale) {
+      const p = px(t);
+      g.fillStyle = color;
+      g.beginPath(); g.arc(p[0], p[1], 3.5, 0, 2 * Math.PI); g.fill();
+    }
+  }
 }
 function draw() {
   if (!fit) fitView();
@@ -261,9 +291,11 @@ function draw() {
   const ends = DATA.methods[0];
   frame(pose(ends, 0, 0), '#aaa', 1); text(pose(ends, 0, 0), 'A', '#555');
   frame(pose(ends, DATA.steps, 0), '#aaa', 1); text(pose(ends, DATA.steps, 0), 'B', '#555');
-  const rows = ['<tr><th>method</th><th>body origin (x, y, z)</th><th>angle</th></tr>'];
-  for (const m of DATA.methods) {
-    if (!shown[m.id]) continue;
+  // Six columns; every row has six cells (the test counts them): the body origin under x y z,
+  // the quaternions r and d under w x y z, the rotation angle in the first column.
+  const rows = ['<tr><th>method / angle</th><th></th><th>w</th><th>x</th><th>y</th><th>z</th></tr>'];
+  DATA.methods.forEach((m, index) => {
+    if (!shown[m.id]) return;
     trace(m, bi, 0, DATA.steps, m.color + '55', 2);
     trace(m, bi, 12, DATA.steps, m.color + '55', 1.5, [6, 4]);
     trace(m, bi, 0, ti, m.color, 3.5);
@@ -274,26 +306,32 @@ function draw() {
       g.beginPath(); g.arc(q[0], q[1], 3, 0, 2 * Math.PI); g.fill();
     }
     const q = pose(m, ti, bi);
-    frame(q, m.color, 2.5);
+    frame(q, m.color, 2.5, 1 - 0.2 * index);
     const o = px(q);
+    g.fillStyle = m.color;
     g.beginPath(); g.arc(o[0], o[1], 5, 0, 2 * Math.PI); g.fill();
     const f = (v) => (v < 0 ? '' : '&nbsp;') + v.toFixed(3);
-    rows.push('<tr><th style="color:' + m.color + '">' + m.name + '</th><td>' +
-              q.slice(0, 3).map(f).join(' ') + '</td><td>' + q[23].toFixed(1) + '&deg;</td></tr>' +
-              '<tr class="dq"><td>r</td><td colspan="2">' + q.slice(15, 19).map(f).join(' ') +
-              '</td></tr><tr class="dq"><td>&epsilon; d</td><td colspan="2">' +
-              q.slice(19, 23).map(f).join(' ') + '</td></tr>');
-  }
+    const cells = (a) => a.map((v) => '<td>' + f(v) + '</td>').join('');
+    rows.push('<tr><th style="color:' + m.color + '">' + m.name + '</th><td>origin</td><td></td>' +
+              cells(q.slice(0, 3)) + '</tr>' +
+              '<tr class="dq"><td>' + q[23].toFixed(1) + '&deg;</td><td>r</td>' +
+              cells(q.slice(15, 19)) + '</tr>' +
+              '<tr class="dq"><td></td><td>&epsilon; d</td>' + cells(q.slice(19, 23)) + '</tr>');
+  });
   document.getElementById('readout').innerHTML = rows.join('');
   const r = canvas.getBoundingClientRect();  // for the test's screenshot check
   statusEl.dataset.canvas =
       [r.left + scrollX, r.top + scrollY, r.width, r.height].map(Math.round).join(',');
+  const root = document.documentElement;  // for the test's overflow check at 800 px
+  statusEl.dataset.scrollWidth = String(root.scrollWidth);
+  statusEl.dataset.clientWidth = String(root.clientWidth);
   statusEl.dataset.state = 'drawn';
   statusEl.dataset.draws = String(++draws);
   statusEl.textContent =
       'All poses computed by dualquat ' + DATA.version + ' (C++) and embedded in this page.';
 }
 tSlider.addEventListener('input', draw);
+window.addEventListener('resize', () => { size(); draw(); });
 betaSlider.addEventListener('input', draw);
 function setView(v) { [yaw, elev] = v; fit = null; draw(); }
 document.getElementById('top').addEventListener('click', () => setView([0, Math.PI / 2]));

@@ -8,6 +8,10 @@
 2. --screenshot of PAGE (same window size): inside the canvas (its rectangle is reported in
    #status data-canvas) the PNG must not be blank: many distinct colours, and every method
    colour of the page's data on at least MIN_PIXELS pixels (so the canvas itself drew them).
+3. At a NARROW window (800 px wide): no horizontal overflow (the page's scrollWidth, reported
+   in #status data-scroll-width, at most its clientWidth), and every row of the pose table
+   (#readout, from the dumped DOM) has as many cells as its header row (colspan counted); a
+   second screenshot, SCREENSHOT with "-800" before the suffix.
 
 Exit 77 (CTest SKIP_RETURN_CODE) when no Chromium is found: set DUALQUAT_CHROMIUM to its path,
 or install it (Debian: apt-get install chromium).
@@ -27,7 +31,8 @@ import zlib
 
 SKIP = 77
 TIMEOUT_S = 120
-WINDOW = "1200,800"
+WINDOW = "1280,800"
+NARROW = "800,1000"
 MIN_COLOURS = 64
 MIN_PIXELS = 40
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
@@ -81,6 +86,29 @@ class StatusFinder(html.parser.HTMLParser):
         a = dict(attrs)
         if a.get("id") == "status":
             self.status = a
+
+
+class TableRows(html.parser.HTMLParser):
+    """Cell counts (colspan included) of each row of the table with id="readout"."""
+
+    def __init__(self):
+        super().__init__()
+        self.depth, self.rows = 0, []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "table" and a.get("id") == "readout":
+            self.depth = 1
+        elif tag == "table" and self.depth:
+            self.depth += 1
+        elif self.depth == 1 and tag == "tr":
+            self.rows.append(0)
+        elif self.depth == 1 and tag in ("td", "th") and self.rows:
+            self.rows[-1] += int(a.get("colspan") or 1)
+
+    def handle_endtag(self, tag):
+        if tag == "table" and self.depth:
+            self.depth -= 1
 
 
 def png_pixels(data):
@@ -179,6 +207,35 @@ def main():
     print(f"screenshot {shot.name}: {w}x{h}; in the canvas ({cw}x{ch} at {cx},{cy}) "
           f"{len(counts)} distinct colours and every method colour "
           f"({', '.join('#' + c for c in colours)}) on >= {MIN_PIXELS} px")
+
+    # 3. the narrow window
+    dom, _ = run_chromium(chromium, ["--dump-dom", f"--window-size={NARROW}", url])
+    finder = StatusFinder()
+    finder.feed(dom)
+    st = finder.status or {}
+    if st.get("data-state") != "drawn":
+        fail(f"at {NARROW}: the page did not draw: #status attributes {st}")
+    try:
+        scroll, client = int(st["data-scroll-width"]), int(st["data-client-width"])
+    except (KeyError, ValueError):
+        fail(f"at {NARROW}: #status reports no scroll/client width: {st}")
+    if scroll > client:
+        fail(f"at {NARROW}: horizontal overflow, scrollWidth {scroll} > clientWidth {client}")
+    table = TableRows()
+    table.feed(dom)
+    if len(table.rows) < 2:
+        fail(f"the pose table has {len(table.rows)} rows")
+    bad = [i for i, n in enumerate(table.rows) if n != table.rows[0]]
+    if bad:
+        fail(f"pose table rows {bad} have {[table.rows[i] for i in bad]} cells, the header "
+             f"{table.rows[0]}")
+    narrow_shot = shot.with_name(shot.stem + "-800" + shot.suffix)
+    narrow_shot.unlink(missing_ok=True)
+    run_chromium(chromium, [f"--screenshot={narrow_shot}", f"--window-size={NARROW}", url])
+    if not narrow_shot.is_file():
+        fail("chromium wrote no narrow screenshot")
+    print(f"at {NARROW}: scrollWidth {scroll} <= clientWidth {client}; pose table: "
+          f"{len(table.rows)} rows of {table.rows[0]} cells; screenshot {narrow_shot.name}")
     print("OK")
 
 
