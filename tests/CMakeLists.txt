@@ -146,3 +146,17 @@ add_test(NAME package.add_subdirectory
           --build-options "-DDUALQUAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_dq_consumer_opts}
           --test-command consumer)
 set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
+
+# ---- the README's commands, run top to bottom in a fresh copy of the source tree
+# (tools/readme_commands.py: the workflows, network, display and long jobs are skipped, each
+# with its reason; apt-get lines are checked offline). Minutes: it configures and builds
+# build/dev in the copy. `ctest -L readme` runs it alone; `tools/readme_commands.py --list
+# README.md` shows what it runs.
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME readme.commands
+    COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/readme_commands.py"
+            "${PROJECT_SOURCE_DIR}/README.md")
+  set_tests_properties(readme.commands PROPERTIES
+    LABELS readme TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
