@@ -247,8 +247,8 @@ struct AxisAngle {
     T angle;          ///< radians, in [0, pi]
 };
 
-using AxisAnglef = AxisAngle<float>;
-using AxisAngled = AxisAngle<double>;
+using AxisAnglef = AxisAngle<float>;   ///< AxisAngle in float
+using AxisAngled = AxisAngle<double>;  ///< AxisAngle in double
 
 /// @brief The axis and angle of the rotation q, the inverse of from_axis_angle():
 /// @f[ \theta = 2\operatorname{atan2}(|\vec v|, |w|) \in [0, \pi],\qquad \hat n = \operatorname{sign}(w)\,\vec v / |\vec v| @f]
@@ -366,6 +366,8 @@ template <class T>
 /// `dualquat * vec3` translates everything, so code ported from it would silently move normals.
 /// The two names make the choice visible; this deleted overload turns `pose * v` into a compile
 /// error that points here.
+/// @param pose a rigid transform.
+/// @param v a point or a direction: say which with transform_point() or transform_vector().
 template <class T>
 void operator*(const DualQuaternion<T>& pose, const Vector3<T>& v) = delete;
 
@@ -374,12 +376,16 @@ void operator*(const DualQuaternion<T>& pose, const Vector3<T>& v) = delete;
 /// Call it qualified, `dualquat::cast<float>(v)` (or after `using namespace dualquat`): in C++17
 /// a call with explicit template arguments finds a function by ADL only if a template of that
 /// name is visible.
+/// @param v the vector in precision T.
+/// @return the vector in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr Vector3<U> cast(const Vector3<T>& v) noexcept {
     return {static_cast<U>(v.x), static_cast<U>(v.y), static_cast<U>(v.z)};
 }
 /// @brief cast() of a Quaternion, componentwise. Rounding to float leaves a unit defect of about
 /// float's epsilon, within Tolerance<float>::unit(); normalize() removes it.
+/// @param q the quaternion in precision T.
+/// @return the quaternion in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr Quaternion<U> cast(const Quaternion<T>& q) noexcept {
     return {static_cast<U>(q.w), static_cast<U>(q.x), static_cast<U>(q.y), static_cast<U>(q.z)};
@@ -388,21 +394,29 @@ template <class U, class T>
 /// @note To float the result is unit to about float's epsilon, which is_unit() accepts. To
 /// double it keeps the float pose's unit defect (~1e-7), above double's Tolerance<double>::unit()
 /// (1.5e-8): `normalize(cast<double>(z))` before pow, log, to_screw or the interpolators.
+/// @param z the dual quaternion in precision T.
+/// @return the dual quaternion in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr DualQuaternion<U> cast(const DualQuaternion<T>& z) noexcept {
     return {cast<U>(z.real), cast<U>(z.dual)};
 }
 /// @brief cast() of a DualNumber.
+/// @param n the dual number in precision T.
+/// @return the dual number in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr DualNumber<U> cast(const DualNumber<T>& n) noexcept {
     return {static_cast<U>(n.real), static_cast<U>(n.dual)};
 }
 /// @brief cast() of an AxisAngle.
+/// @param a the axis and angle in precision T.
+/// @return the axis and angle in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr AxisAngle<U> cast(const AxisAngle<T>& a) noexcept {
     return {cast<U>(a.axis), static_cast<U>(a.angle)};
 }
 /// @brief cast() of a 4x4 or 3x3 matrix (or any std::array of scalars), elementwise.
+/// @param m the elements in precision T.
+/// @return the elements in precision U.
 template <class U, class T, std::size_t N>
 [[nodiscard]] constexpr std::array<U, N> cast(const std::array<T, N>& m) noexcept {
     std::array<U, N> r{};
@@ -416,6 +430,7 @@ template <class U, class T, std::size_t N>
 /// @f[ \min_{s=\pm1} |a - s\,b| \le tol @f]
 /// For unit quaternions |a - b| = 2 sin(phi / 4) with phi the angle of the rotation between
 /// them, so `tol` is about phi / 2: tol = 1e-6 accepts rotations up to about 2e-6 rad apart.
+/// @param a, b rotations (unit quaternions; any length is compared as it is).
 /// @param tolerance absolute, on the 4-vector distance; for reference, float rounding leaves
 /// ~1e-7 and a chain of products a few times that (1e-5 float, 1e-12 double are typical).
 /// @return false if any component is NaN.
@@ -435,6 +450,7 @@ template <class T>
 /// bound in your length unit below): tol = 1e-5 accepts 1e-5 m at |t| = 1 m and 10 m at
 /// |t| = 1e6 m, matching the error float arithmetic makes there. (The unit of length matters
 /// for |t| < 1: in millimetres a bound of 1e-5 is 1e-5 mm.)
+/// @param a, b the poses.
 /// @param tolerance for typical use: 1e-5 float, 1e-12 double after a few operations.
 /// @return false if anything is NaN or infinite.
 /// @pre Unit inputs (translations are read as translation(), which assumes |r| = 1).

@@ -113,6 +113,8 @@ template <class T>
 
 /// @brief Float <-> double of screw parameters, each member static_cast to U (see the cast()
 /// of conversions.hpp).
+/// @param screw the screw parameters in precision T.
+/// @return the screw parameters in precision U.
 template <class U, class T>
 [[nodiscard]] constexpr ScrewParameters<U> cast(const ScrewParameters<T>& screw) noexcept {
     return {static_cast<U>(screw.angle), static_cast<U>(screw.distance), cast<U>(screw.direction),
