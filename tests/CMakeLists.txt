@@ -41,6 +41,14 @@ target_compile_definitions(dualquat_tests PRIVATE DUALQUAT_ASSERT_THROWS)
 # One CTest test per doctest TEST_CASE, discovered after each build.
 doctest_discover_tests(dualquat_tests PROPERTIES LABELS unit)
 
+# DUALQUAT_REPORT=1 prints the reference table once, each row once (no doctest MESSAGE copies).
+add_test(NAME reference.report_prints_each_row_once
+  COMMAND dualquat_tests "-tc=sclerp matches*,dlb matches*")
+set_tests_properties(reference.report_prints_each_row_once PROPERTIES
+  ENVIRONMENT DUALQUAT_REPORT=1 LABELS unit
+  PASS_REGULAR_EXPRESSION "\nsclerp +f64 +random +[0-9]+ "
+  FAIL_REGULAR_EXPRESSION "MESSAGE:;ERROR:;operation +prec.*operation +prec")
+
 # ---- the same library with DUALQUAT_DISABLE_ASSERTS: tests/policy_*.cpp, if any.
 file(GLOB _dq_policy_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/policy_*.cpp")
 if(_dq_policy_srcs)
@@ -153,3 +161,17 @@ add_test(NAME package.add_subdirectory
           --build-options "-DDUALQUAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_dq_consumer_opts}
           --test-command consumer)
 set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
+
+# ---- the README's commands, run top to bottom in a fresh copy of the source tree
+# (tools/readme_commands.py: the workflows, network, display and long jobs are skipped, each
+# with its reason; apt-get lines are checked offline). Minutes: it configures and builds
+# build/dev in the copy. `ctest -L readme` runs it alone; `tools/readme_commands.py --list
+# README.md` shows what it runs.
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME readme.commands
+    COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/readme_commands.py"
+            "${PROJECT_SOURCE_DIR}/README.md")
+  set_tests_properties(readme.commands PROPERTIES
+    LABELS readme TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -6,10 +6,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdio>
+#include <sstream>
 #include <vector>
 
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
+#include <dualquat/io.hpp>
 
 namespace {
 
@@ -56,6 +58,20 @@ int use_everything() {
     dq::batch::transform_point(a, pts.data(), pout.data(), pts.size());
     dq::batch::transform_point(as.data(), pts.data(), pout.data(), pts.size());
     for (const auto& z : out) ok += dq::is_unit(z) ? 1 : 0;
+
+    const dq::AxisAngle<T> aa = dq::to_axis_angle(r2);
+    ok += aa.angle > T(0) ? 1 : 0;
+    const dq::DualQuaternion<T> c = dq::from_axis_angle_translation(aa.axis, aa.angle, p);
+    ok += dq::approx_equal_pose(c, dq::normalize(dq::cast<T>(dq::cast<double>(c))), 1e-5) ? 1 : 0;
+    ok += dq::approx_equal_rotation(
+              dq::from_rotation_matrix(std::array<T, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}), r, 1e-3)
+              ? 1
+              : 0;
+    const std::array<T, 16> m = dq::to_matrix(b);
+    ok += dq::is_unit(dq::from_matrix(m.data())) ? 1 : 0;
+    std::ostringstream os;
+    os << a << r << p << n << aa << dq::to_screw(a);
+    ok += os.str().empty() ? 0 : 1;
     return ok;
 }
 
