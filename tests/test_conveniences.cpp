@@ -94,7 +94,12 @@ TEST_SUITE("conveniences") {
             CHECK(ref::norm(got - expect_x) / std::fmax(real(1), ref::norm(t)) <=
                   static_cast<real>(single_op_tol<T>()));
         }
-        CHECK_THROWS_AS((void)dq::from_axis_angle_translation(dq::Vector3<T>{T(2), T(0), T(0)},
+        // The axis is normalized, as from_axis_angle does; only a zero axis is rejected.
+        CHECK(dq::from_axis_angle_translation(dq::Vector3<T>{T(2), T(0), T(0)}, T(1),
+                                              dq::Vector3<T>{T(1), T(2), T(3)}) ==
+              dq::from_axis_angle_translation(dq::Vector3<T>{T(1), T(0), T(0)}, T(1),
+                                              dq::Vector3<T>{T(1), T(2), T(3)}));
+        CHECK_THROWS_AS((void)dq::from_axis_angle_translation(dq::Vector3<T>{T(0), T(0), T(0)},
                                                               T(1), dq::Vector3<T>{}),
                         std::logic_error);
     }

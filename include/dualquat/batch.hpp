@@ -120,25 +120,23 @@ using LongLanes = T;
 /// Elements i .. i + size - 1 of V's lanes (AoS), as one pose of packs, and back.
 template <class V, class T>
 [[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load_poses(const DualQuaternion<T>* p) noexcept {
-    V c[8];
-    simd::load_aos<8>(&p->real.w, c);
-    return {{c[0], c[1], c[2], c[3]}, {c[4], c[5], c[6], c[7]}};
+    Pose<Quaternion<V>> z;
+    simd::load_aos(&p->real.w, z.r.w, z.r.x, z.r.y, z.r.z, z.d.w, z.d.x, z.d.y, z.d.z);
+    return z;
 }
 template <class V, class T>
 DUALQUAT_INLINE void store_poses(DualQuaternion<T>* p, const Pose<Quaternion<V>>& z) noexcept {
-    const V c[8] = {z.r.w, z.r.x, z.r.y, z.r.z, z.d.w, z.d.x, z.d.y, z.d.z};
-    simd::store_aos<8>(&p->real.w, c);
+    simd::store_aos(&p->real.w, z.r.w, z.r.x, z.r.y, z.r.z, z.d.w, z.d.x, z.d.y, z.d.z);
 }
 template <class V, class T>
 [[nodiscard]] DUALQUAT_INLINE Vector3<V> load_points(const Vector3<T>* p) noexcept {
-    V c[3];
-    simd::load_aos<3>(&p->x, c);
-    return {c[0], c[1], c[2]};
+    Vector3<V> v;
+    simd::load_aos(&p->x, v.x, v.y, v.z);
+    return v;
 }
 template <class V, class T>
 DUALQUAT_INLINE void store_points(Vector3<T>* p, const Vector3<V>& v) noexcept {
-    const V c[3] = {v.x, v.y, v.z};
-    simd::store_aos<3>(&p->x, c);
+    simd::store_aos(&p->x, v.x, v.y, v.z);
 }
 
 /// Out of cache the hardware prefetchers follow the streams but start late; a software prefetch
@@ -297,24 +295,34 @@ struct DlbOp {
     }
 };
 
-/// V's lanes of elements from i: the kernel, then the fixup lanes recomputed into a copy before
-/// anything is stored (so the output may be one of the inputs).
-template <class V, class Op, class In, class Out, class TAt>
-DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t, const TAt& t_at,
-                                const Out& out, std::size_t i) {
+/// The lanes of a block the vector code does not cover, recomputed by the scalar function into
+/// a copy before anything is stored (so the output may be one of the inputs). Out of line: rare,
+/// and inlined it made the compiler route every block through the copy.
+template <class V, class Scalar, class Out>
+DUALQUAT_NOINLINE void store_with_fixups(const LanePoses<V>& r, const Scalar& scalar,
+                                         const Out& out, std::size_t i) {
     using T = simd::value_t<V>;
     constexpr std::size_t N = simd::lane_traits<V>::size;
-    const LanePoses<V> r = op.lanes(a.template load<V>(i), b.template load<V>(i), t);
-    if (!simd::any(r.fixup)) {
-        out.store(i, r.z);
-        return;
-    }
     DualQuaternion<T> tmp[N];
     store_poses(tmp, r.z);
     for (std::size_t j = 0; j < N; ++j) {
-        if (simd::lane(r.fixup, j)) tmp[j] = op.scalar(a.get(i + j), b.get(i + j), t_at(j));
+        if (simd::lane(r.fixup, j)) tmp[j] = scalar(j);
     }
     for (std::size_t j = 0; j < N; ++j) out.set(i + j, tmp[j]);
+}
+
+/// V's lanes of elements from i: the kernel, stored, or with its fixup lanes recomputed.
+template <class V, class Op, class In, class Out, class TAt>
+DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t, const TAt& t_at,
+                                const Out& out, std::size_t i) {
+    const LanePoses<V> r = op.lanes(a.template load<V>(i), b.template load<V>(i), t);
+    if (!simd::any(r.fixup)) {
+        out.store(i, r.z);
+    } else {
+        store_with_fixups(
+            r, [&](std::size_t j) { return op.scalar(a.get(i + j), b.get(i + j), t_at(j)); }, out,
+            i);
+    }
 }
 
 /// out[i] = op(a[i], b[i], t[i]) (PerElement) or op(a[i], b[i], *t): whole packs, then the
@@ -441,7 +449,7 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
             // DLB with two lanes a register: the scalar shape, where the transposition would
             // cost what the two lanes save.
             for (std::size_t i = 0; i < n; ++i) {
-                out.set(i, op.scalar(a.get(i), b.get(i), PerElement ? t[i] : *t));
+                out.set(i, dlb_scalar(a.get(i), b.get(i), PerElement ? t[i] : *t));
             }
         }
         return;
@@ -465,20 +473,15 @@ void pairs(const char* name, const Op& op, batch::Components<const T> a,
 
 template <class V, class In, class Out>
 DUALQUAT_INLINE void normalize_block(const In& in, const Out& out, std::size_t i) {
-    using T = simd::value_t<V>;
-    constexpr std::size_t N = simd::lane_traits<V>::size;
     const Pose<Quaternion<V>> z = in.template load<V>(i);
-    const Normalized<Quaternion<V>> r = normalize_kernel(z.r, z.d);
-    if (!simd::any(r.outside)) {
-        out.store(i, Pose<Quaternion<V>>{r.r, r.d});
-        return;
+    const Normalized<Quaternion<V>> n = normalize_kernel(z.r, z.d);
+    const LanePoses<V> r = {{n.r, n.d}, n.outside};
+    if (!simd::any(r.fixup)) {
+        out.store(i, r.z);
+    } else {
+        store_with_fixups(
+            r, [&](std::size_t j) { return ::dualquat::normalize(in.get(i + j)); }, out, i);
     }
-    DualQuaternion<T> tmp[N];
-    store_poses(tmp, Pose<Quaternion<V>>{r.r, r.d});
-    for (std::size_t j = 0; j < N; ++j) {
-        if (simd::lane(r.outside, j)) tmp[j] = ::dualquat::normalize(in.get(i + j));
-    }
-    for (std::size_t j = 0; j < N; ++j) out.set(i + j, tmp[j]);
 }
 
 template <class V, class In, class Out>

@@ -244,18 +244,18 @@ template <class T>
 // ---- conveniences (issue 15): one-call poses, axis-angle out, 3x3 and raw-array matrices,
 // float <-> double, comparison up to sign.
 
-/// @brief The pose "rotate by `angle` radians about `unit_axis`, then translate by `t`" in one
-/// call: from_rotation_translation(from_axis_angle(unit_axis, angle), t), x' = R x + t.
-/// @param unit_axis the rotation axis, right-handed, unit length.
+/// @brief The pose "rotate by `angle` radians about `axis`, then translate by `t`" in one
+/// call: from_rotation_translation(from_axis_angle(axis, angle), t), x' = R x + t.
+/// @param axis the rotation axis, right-handed, any length but 0 (it is normalized).
 /// @param angle the rotation angle in radians (any value; angle + 2 pi gives -zeta).
 /// @param t the translation, applied after the rotation.
 /// @return the unit dual quaternion r + eps 1/2 t r.
-/// @pre |unit_axis| = 1 (within Tolerance<T>::unit()), as for from_axis_angle().
+/// @pre axis != 0 and finite, as for from_axis_angle().
 template <class T>
-[[nodiscard]] DualQuaternion<T> from_axis_angle_translation(const Vector3<T>& unit_axis,
+[[nodiscard]] DualQuaternion<T> from_axis_angle_translation(const Vector3<T>& axis,
                                                             scalar_t<T> angle,
                                                             const Vector3<T>& t) {
-    return from_rotation_translation(from_axis_angle(unit_axis, angle), t);
+    return from_rotation_translation(from_axis_angle(axis, angle), t);
 }
 
 }  // namespace DUALQUAT_ABI

@@ -206,15 +206,22 @@ struct KenlerpKernel : ChordEarly {
     }
 };
 
-/// DLB, docs/math.md §5.2: normalize((1 - t) A + t B'), B' = -B where r_A . r_B < 0.
+/// DLB, docs/math.md §5.2: (1 - t) A + t B', B' = -B where r_A . r_B < 0, then normalized
+/// (normalize_kernel).
 template <class Q, class L>
-[[nodiscard]] DUALQUAT_INLINE Normalized<Q> dlb_kernel(const Pose<Q>& a, const Pose<Q>& b,
-                                                       const L& t) noexcept {
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> dlb_blend(const Pose<Q>& a, const Pose<Q>& b,
+                                                const L& t) noexcept {
     using T = simd::value_t<L>;
     const L w = to_lanes<Q>(dot4(a.r, b.r));
     const shape_scalar_t<Q> ta = from_lanes<Q>(T(1) - t);
     const shape_scalar_t<Q> tb = from_lanes<Q>(simd::negate_where(w < T(0), t));
-    return normalize_kernel(ta * a.r + tb * b.r, ta * a.d + tb * b.d);
+    return {ta * a.r + tb * b.r, ta * a.d + tb * b.d};
+}
+template <class Q, class L>
+[[nodiscard]] DUALQUAT_INLINE Normalized<Q> dlb_kernel(const Pose<Q>& a, const Pose<Q>& b,
+                                                       const L& t) noexcept {
+    const Pose<Q> z = dlb_blend(a, b, t);
+    return normalize_kernel(z.r, z.d);
 }
 
 /// A pose in the scalar shape, and back.
@@ -247,11 +254,11 @@ template <class T>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<T> dlb_scalar(const DualQuaternion<T>& a,
                                                            const DualQuaternion<T>& b,
                                                            T t) noexcept {
-    const auto n = dlb_kernel(scalar_pose(a), scalar_pose(b), t);
+    const auto z = dlb_blend(scalar_pose(a), scalar_pose(b), t);
+    const auto n = normalize_kernel(z.r, z.d);
     if (n.outside) {
         // |r|^2 outside the safe range: only for inputs far off the unit set.
-        const T tb = dot(a.real, b.real) < T(0) ? -t : t;
-        return normalize_rescaled((T(1) - t) * a + tb * b);
+        return normalize_rescaled(to_dual_quaternion(z));
     }
     return {to_quaternion(n.r), to_quaternion(n.d)};
 }

@@ -87,7 +87,7 @@ struct shape_traits<RegQuat<T>> {
     using scalar = RegScalar<T>;
     using lanes = T;
     [[nodiscard]] static DUALQUAT_INLINE scalar from_lanes(T x) noexcept {
-        return {simd::reg_t<T, 16>{} + x};
+        return {simd::reg_splat<simd::reg_t<T, 16>>(x)};
     }
     [[nodiscard]] static DUALQUAT_INLINE T to_lanes(const scalar& x) noexcept { return x.v[0]; }
 };

@@ -168,6 +168,17 @@ using reg_t = typename RegType<T, W>::type;
 template <class T, std::size_t W>
 using reg_bits_t = typename RegType<T, W>::bits;
 
+/// x in every lane of a register (an initializer list: R{} + x would add 0 at run time, as
+/// x + 0 is not x for x = -0).
+template <class R, class T, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE R reg_splat_impl(T x, std::index_sequence<I...>) noexcept {
+    return R{(static_cast<void>(I), x)...};
+}
+template <class R, class T>
+[[nodiscard]] DUALQUAT_INLINE R reg_splat(T x) noexcept {
+    return reg_splat_impl<R>(x, std::make_index_sequence<sizeof(R) / sizeof(T)>{});
+}
+
 /// sqrt in every lane (the compilers' own x86 builtins: no errno branch, no intrinsics header).
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE R reg_sqrt(R x) noexcept {
@@ -321,7 +332,7 @@ struct Pack {
 
     /// x in every lane.
     [[nodiscard]] static DUALQUAT_INLINE Pack broadcast(T x) noexcept {
-        const R r = R{} + x;  // the scalar operand is splat
+        const R r = reg_splat<R>(x);
         Pack out;
         each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { out.p[i] = r; });
         return out;
@@ -564,21 +575,22 @@ template <Kind K, int Arg = 0, class R>
     return apply(a, b, make<K, n, Arg>(std::make_index_sequence<static_cast<std::size_t>(n)>{}));
 }
 
-/// The even elements of the 8N values of eight registers, then the odd ones.
+/// The even elements of the 8N values of eight registers, then the odd ones. (Named
+/// registers, not an array: GCC's -O2 keeps arrays of registers in memory.)
 template <class R>
-DUALQUAT_INLINE void unzip(R (&v)[8]) noexcept {
-    const R w[8] = {two<even>(v[0], v[1]), two<even>(v[2], v[3]), two<even>(v[4], v[5]),
-                    two<even>(v[6], v[7]), two<odd>(v[0], v[1]),  two<odd>(v[2], v[3]),
-                    two<odd>(v[4], v[5]),  two<odd>(v[6], v[7])};
-    each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = w[i]; });
+DUALQUAT_INLINE void unzip(R& v0, R& v1, R& v2, R& v3, R& v4, R& v5, R& v6, R& v7) noexcept {
+    const R w0 = two<even>(v0, v1), w1 = two<even>(v2, v3), w2 = two<even>(v4, v5),
+            w3 = two<even>(v6, v7), w4 = two<odd>(v0, v1), w5 = two<odd>(v2, v3),
+            w6 = two<odd>(v4, v5), w7 = two<odd>(v6, v7);
+    v0 = w0, v1 = w1, v2 = w2, v3 = w3, v4 = w4, v5 = w5, v6 = w6, v7 = w7;
 }
 /// The first half of the 8N values interleaved with the second half.
 template <class R>
-DUALQUAT_INLINE void zip(R (&v)[8]) noexcept {
-    const R w[8] = {two<zip_lo>(v[0], v[4]), two<zip_hi>(v[0], v[4]), two<zip_lo>(v[1], v[5]),
-                    two<zip_hi>(v[1], v[5]), two<zip_lo>(v[2], v[6]), two<zip_hi>(v[2], v[6]),
-                    two<zip_lo>(v[3], v[7]), two<zip_hi>(v[3], v[7])};
-    each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = w[i]; });
+DUALQUAT_INLINE void zip(R& v0, R& v1, R& v2, R& v3, R& v4, R& v5, R& v6, R& v7) noexcept {
+    const R w0 = two<zip_lo>(v0, v4), w1 = two<zip_hi>(v0, v4), w2 = two<zip_lo>(v1, v5),
+            w3 = two<zip_hi>(v1, v5), w4 = two<zip_lo>(v2, v6), w5 = two<zip_hi>(v2, v6),
+            w6 = two<zip_lo>(v3, v7), w7 = two<zip_hi>(v3, v7);
+    v0 = w0, v1 = w1, v2 = w2, v3 = w3, v4 = w4, v5 = w5, v6 = w6, v7 = w7;
 }
 
 }  // namespace shuffle
@@ -589,76 +601,119 @@ DUALQUAT_INLINE void zip(R (&v)[8]) noexcept {
 /// (component, lane) = N component + lane: a rotation of the index bits by 3 to the right, or
 /// by log2(N) to the left. A perfect unshuffle (even elements, then odd) rotates them right by
 /// one, a perfect shuffle (zip) left by one.
-template <std::size_t C, class R>
-DUALQUAT_INLINE void reg_load_aos(const unsigned char* p, R (&c)[C]) noexcept {
-    static_assert(C == 8 || C == 3);
-    constexpr std::size_t N = sizeof(R) / sizeof(c[0][0]);
-    R v[C];
-    std::memcpy(static_cast<void*>(v), p, sizeof v);
-    if constexpr (C == 8) {
-        if constexpr (N <= 8) {  // rotate left by log2(N) (fewer stages)
-            shuffle::zip(v);
-            if constexpr (N >= 4) shuffle::zip(v);
-            if constexpr (N >= 8) shuffle::zip(v);
-        } else {
-            shuffle::unzip(v);
-            shuffle::unzip(v);
-            shuffle::unzip(v);
-        }
-        each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { c[i] = v[i]; });
-    } else {
-        using shuffle::gather3_ab;
-        using shuffle::gather3_c;
-        c[0] = shuffle::two<gather3_c, 0>(shuffle::two<gather3_ab, 0>(v[0], v[1]), v[2]);
-        c[1] = shuffle::two<gather3_c, 1>(shuffle::two<gather3_ab, 1>(v[0], v[1]), v[2]);
-        c[2] = shuffle::two<gather3_c, 2>(shuffle::two<gather3_ab, 2>(v[0], v[1]), v[2]);
-    }
+template <class R>
+[[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
+    R r;
+    std::memcpy(&r, p, sizeof r);
+    return r;
 }
-template <std::size_t C, class R>
-DUALQUAT_INLINE void reg_store_aos(unsigned char* p, const R (&c)[C]) noexcept {
-    static_assert(C == 8 || C == 3);
-    constexpr std::size_t N = sizeof(R) / sizeof(c[0][0]);
-    R v[C];
-    if constexpr (C == 8) {
-        each<8>([&](auto i) DUALQUAT_LAMBDA_INLINE { v[i] = c[i]; });
-        if constexpr (N <= 8) {  // the inverse rotation
-            shuffle::unzip(v);
-            if constexpr (N >= 4) shuffle::unzip(v);
-            if constexpr (N >= 8) shuffle::unzip(v);
-        } else {
-            shuffle::zip(v);
-            shuffle::zip(v);
-            shuffle::zip(v);
-        }
-    } else {
-        using shuffle::scatter3_ab;
-        using shuffle::scatter3_c;
-        v[0] = shuffle::two<scatter3_c, 0>(shuffle::two<scatter3_ab, 0>(c[0], c[1]), c[2]);
-        v[1] = shuffle::two<scatter3_c, 1>(shuffle::two<scatter3_ab, 1>(c[0], c[1]), c[2]);
-        v[2] = shuffle::two<scatter3_c, 2>(shuffle::two<scatter3_ab, 2>(c[0], c[1]), c[2]);
-    }
-    std::memcpy(p, static_cast<const void*>(v), sizeof v);
+template <class R>
+DUALQUAT_INLINE void reg_store(unsigned char* p, const R& r) noexcept {
+    std::memcpy(p, &r, sizeof r);
 }
 
-/// Pack::size elements of C components at p into C packs (register k of every component holds
+/// N = W / sizeof(T) elements of 8 components (dual quaternions) stored one after the other at
+/// p, into one register per component (lane i = element i), and back. The 8N values have index
+/// (lane, component) = 8 lane + component and must get (component, lane) = N component + lane:
+/// a rotation of the index bits by 3 to the right, or by log2(N) to the left. A perfect
+/// unshuffle (even elements, then odd) rotates them right by one, a perfect shuffle (zip) left
+/// by one. Named registers throughout (no arrays: see unzip).
+template <class R>
+DUALQUAT_INLINE void reg_load_aos8(const unsigned char* p, R& v0, R& v1, R& v2, R& v3, R& v4, R& v5,
+                                   R& v6, R& v7) noexcept {
+    constexpr std::size_t N = sizeof(R) / sizeof(v0[0]);
+    constexpr std::size_t B = sizeof(R);
+    v0 = reg_load<R>(p), v1 = reg_load<R>(p + B), v2 = reg_load<R>(p + 2 * B);
+    v3 = reg_load<R>(p + 3 * B), v4 = reg_load<R>(p + 4 * B), v5 = reg_load<R>(p + 5 * B);
+    v6 = reg_load<R>(p + 6 * B), v7 = reg_load<R>(p + 7 * B);
+    if constexpr (N <= 8) {  // rotate left by log2(N) (fewer stages)
+        shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+        if constexpr (N >= 4) shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+        if constexpr (N >= 8) shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+    } else {
+        shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+        shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+        shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+    }
+}
+template <class R>
+DUALQUAT_INLINE void reg_store_aos8(unsigned char* p, R v0, R v1, R v2, R v3, R v4, R v5, R v6,
+                                    R v7) noexcept {
+    constexpr std::size_t N = sizeof(R) / sizeof(v0[0]);
+    constexpr std::size_t B = sizeof(R);
+    if constexpr (N <= 8) {  // the inverse rotation
+        shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+        if constexpr (N >= 4) shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+        if constexpr (N >= 8) shuffle::unzip(v0, v1, v2, v3, v4, v5, v6, v7);
+    } else {
+        shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+        shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+        shuffle::zip(v0, v1, v2, v3, v4, v5, v6, v7);
+    }
+    reg_store(p, v0), reg_store(p + B, v1), reg_store(p + 2 * B, v2), reg_store(p + 3 * B, v3);
+    reg_store(p + 4 * B, v4), reg_store(p + 5 * B, v5), reg_store(p + 6 * B, v6);
+    reg_store(p + 7 * B, v7);
+}
+/// The same for 3 components (points).
+template <class R>
+DUALQUAT_INLINE void reg_load_aos3(const unsigned char* p, R& x, R& y, R& z) noexcept {
+    using shuffle::gather3_ab;
+    using shuffle::gather3_c;
+    constexpr std::size_t B = sizeof(R);
+    const R v0 = reg_load<R>(p), v1 = reg_load<R>(p + B), v2 = reg_load<R>(p + 2 * B);
+    x = shuffle::two<gather3_c, 0>(shuffle::two<gather3_ab, 0>(v0, v1), v2);
+    y = shuffle::two<gather3_c, 1>(shuffle::two<gather3_ab, 1>(v0, v1), v2);
+    z = shuffle::two<gather3_c, 2>(shuffle::two<gather3_ab, 2>(v0, v1), v2);
+}
+template <class R>
+DUALQUAT_INLINE void reg_store_aos3(unsigned char* p, R x, R y, R z) noexcept {
+    using shuffle::scatter3_ab;
+    using shuffle::scatter3_c;
+    constexpr std::size_t B = sizeof(R);
+    reg_store(p, shuffle::two<scatter3_c, 0>(shuffle::two<scatter3_ab, 0>(x, y), z));
+    reg_store(p + B, shuffle::two<scatter3_c, 1>(shuffle::two<scatter3_ab, 1>(x, y), z));
+    reg_store(p + 2 * B, shuffle::two<scatter3_c, 2>(shuffle::two<scatter3_ab, 2>(x, y), z));
+}
+
+/// Pack::size elements at p into one pack per component (register k of every component holds
 /// elements k L .. k L + L - 1), and back.
-template <std::size_t C, class T, std::size_t W, std::size_t K>
-DUALQUAT_INLINE void load_aos(const T* p, Pack<T, W, K> (&c)[C]) noexcept {
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void load_aos(const T* p, Pack<T, W, K>& c0, Pack<T, W, K>& c1, Pack<T, W, K>& c2,
+                              Pack<T, W, K>& c3, Pack<T, W, K>& c4, Pack<T, W, K>& c5,
+                              Pack<T, W, K>& c6, Pack<T, W, K>& c7) noexcept {
     constexpr std::size_t L = W / sizeof(T);
     each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-        reg_t<T, W> r[C];
-        reg_load_aos<C>(static_cast<const unsigned char*>(static_cast<const void*>(p + k * L * C)),
-                        r);
-        each<C>([&](auto j) DUALQUAT_LAMBDA_INLINE { c[j].p[k] = r[j]; });
+        reg_load_aos8(static_cast<const unsigned char*>(static_cast<const void*>(p + k * L * 8)),
+                      c0.p[k], c1.p[k], c2.p[k], c3.p[k], c4.p[k], c5.p[k], c6.p[k], c7.p[k]);
     });
 }
-template <std::size_t C, class T, std::size_t W, std::size_t K>
-DUALQUAT_INLINE void store_aos(T* p, const Pack<T, W, K> (&c)[C]) noexcept {
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void store_aos(T* p, const Pack<T, W, K>& c0, const Pack<T, W, K>& c1,
+                               const Pack<T, W, K>& c2, const Pack<T, W, K>& c3,
+                               const Pack<T, W, K>& c4, const Pack<T, W, K>& c5,
+                               const Pack<T, W, K>& c6, const Pack<T, W, K>& c7) noexcept {
     constexpr std::size_t L = W / sizeof(T);
     each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-        reg_t<T, W> r[C];
-        each<C>([&](auto j) DUALQUAT_LAMBDA_INLINE { r[j] = c[j].p[k]; });
-        reg_store_aos<C>(static_cast<unsigned char*>(static_cast<void*>(p + k * L * C)), r);
+        reg_store_aos8(static_cast<unsigned char*>(static_cast<void*>(p + k * L * 8)), c0.p[k],
+                       c1.p[k], c2.p[k], c3.p[k], c4.p[k], c5.p[k], c6.p[k], c7.p[k]);
+    });
+}
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void load_aos(const T* p, Pack<T, W, K>& x, Pack<T, W, K>& y,
+                              Pack<T, W, K>& z) noexcept {
+    constexpr std::size_t L = W / sizeof(T);
+    each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        reg_load_aos3(static_cast<const unsigned char*>(static_cast<const void*>(p + k * L * 3)),
+                      x.p[k], y.p[k], z.p[k]);
+    });
+}
+template <class T, std::size_t W, std::size_t K>
+DUALQUAT_INLINE void store_aos(T* p, const Pack<T, W, K>& x, const Pack<T, W, K>& y,
+                               const Pack<T, W, K>& z) noexcept {
+    constexpr std::size_t L = W / sizeof(T);
+    each<K>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        reg_store_aos3(static_cast<unsigned char*>(static_cast<void*>(p + k * L * 3)), x.p[k],
+                       y.p[k], z.p[k]);
     });
 }
 
@@ -678,15 +733,24 @@ inline constexpr std::size_t long_parts = 4;
 
 #endif  // DUALQUAT_SIMD
 
-// ---- scalar AoS "transposition": the element itself (one lane) --------------------------------
+// ---- scalar AoS "transposition": the element itself (one lane)
 
-template <std::size_t C, class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-DUALQUAT_INLINE void load_aos(const T* p, T (&c)[C]) noexcept {
-    for (std::size_t j = 0; j < C; ++j) c[j] = p[j];
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void load_aos(const T* p, T& c0, T& c1, T& c2, T& c3, T& c4, T& c5, T& c6,
+                              T& c7) noexcept {
+    c0 = p[0], c1 = p[1], c2 = p[2], c3 = p[3], c4 = p[4], c5 = p[5], c6 = p[6], c7 = p[7];
 }
-template <std::size_t C, class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-DUALQUAT_INLINE void store_aos(T* p, const T (&c)[C]) noexcept {
-    for (std::size_t j = 0; j < C; ++j) p[j] = c[j];
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void store_aos(T* p, T c0, T c1, T c2, T c3, T c4, T c5, T c6, T c7) noexcept {
+    p[0] = c0, p[1] = c1, p[2] = c2, p[3] = c3, p[4] = c4, p[5] = c5, p[6] = c6, p[7] = c7;
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void load_aos(const T* p, T& x, T& y, T& z) noexcept {
+    x = p[0], y = p[1], z = p[2];
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+DUALQUAT_INLINE void store_aos(T* p, T x, T y, T z) noexcept {
+    p[0] = x, p[1] = y, p[2] = z;
 }
 
 template <class V>
