@@ -120,3 +120,30 @@ if(DUALQUAT_INSTALL AND PROJECT_IS_TOP_LEVEL)  # never include(CPack) as a subpr
                                 "/__pycache__/" "\\\\.pyc$")
   include(CPack)
 endif()
+
+# API reference (Doxygen, optional): `cmake --build <dir> --target api_docs` writes
+# <dir>/api/html/index.html; the CTest test docs.api_reference fails on any Doxygen warning and
+# is skipped (exit 77) where Doxygen is missing.
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  set(DUALQUAT_API_OUT "${PROJECT_BINARY_DIR}/api")
+  if(DOXYGEN_FOUND)
+    configure_file(docs/api/Doxyfile.in "${PROJECT_BINARY_DIR}/Doxyfile" @ONLY)
+    add_custom_target(api_docs
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${DUALQUAT_API_OUT}"
+      COMMAND "${DOXYGEN_EXECUTABLE}" "${PROJECT_BINARY_DIR}/Doxyfile"
+      WORKING_DIRECTORY "${PROJECT_BINARY_DIR}"
+      COMMENT "API reference (Doxygen) in ${DUALQUAT_API_OUT}/html"
+      VERBATIM)
+  endif()
+  if(DUALQUAT_BUILD_TESTS)
+    if(DOXYGEN_FOUND)
+      add_test(NAME docs.api_reference
+               COMMAND ${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}" --target api_docs)
+    else()
+      add_test(NAME docs.api_reference COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found")
+      set_tests_properties(docs.api_reference PROPERTIES DISABLED TRUE)
+    endif()
+    set_tests_properties(docs.api_reference PROPERTIES LABELS docs)
+  endif()
+endif()

@@ -59,15 +59,16 @@ namespace batch {
 /// A view: it owns nothing. `Components<const T>` for inputs; a `Components<T>` converts to it.
 template <class T>
 struct Components {
-    T* real_w;
-    T* real_x;
-    T* real_y;
-    T* real_z;
-    T* dual_w;
-    T* dual_x;
-    T* dual_y;
-    T* dual_z;
+    T* real_w;  ///< component real w of every element
+    T* real_x;  ///< component real x of every element
+    T* real_y;  ///< component real y of every element
+    T* real_z;  ///< component real z of every element
+    T* dual_w;  ///< component dual w of every element
+    T* dual_x;  ///< component dual x of every element
+    T* dual_y;  ///< component dual y of every element
+    T* dual_z;  ///< component dual z of every element
 
+    /// The read-only view of the same arrays.
     template <class U = T, std::enable_if_t<!std::is_const_v<U>, int> = 0>
     DUALQUAT_MEMBER operator Components<const U>() const noexcept {  // NOLINT: like T* -> const T*
         return {real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z};

@@ -29,26 +29,32 @@
 #if defined(DUALQUAT_ASSERT_THROWS)
 #include <stdexcept>
 #define DUALQUAT_ASSERT(cond, msg) ((cond) ? static_cast<void>(0) : throw std::logic_error(msg))
+/// The assertion mode, a token of the ABI namespace's name (internal).
 #define DUALQUAT_ABI_ASSERT throw
 #elif (defined(NDEBUG) || defined(DUALQUAT_DISABLE_ASSERTS)) && !defined(DUALQUAT_ENABLE_ASSERTS)
 // Neither operand is evaluated; naming both keeps variables used only in checks "used".
 #define DUALQUAT_ASSERT(cond, msg) static_cast<void>(sizeof((cond) ? 1 : 0) + sizeof(msg))
+/// The assertion mode, a token of the ABI namespace's name (internal).
 #define DUALQUAT_ABI_ASSERT off
 #else
 #define DUALQUAT_ASSERT(cond, msg) \
     ((cond) ? static_cast<void>(0) \
             : ::dualquat::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
+/// The assertion mode, a token of the ABI namespace's name (internal).
 #define DUALQUAT_ABI_ASSERT abort
 #endif
 #else
+/// The assertion mode, a token of the ABI namespace's name (internal).
 #define DUALQUAT_ABI_ASSERT user
 #endif
 
-/// @def DUALQUAT_NO_SIMD
-/// @brief The one opt-out of the library's SIMD code: define it (before the first include) and
-/// every function, scalar and batch, runs plain C++ on plain members. Without it, GCC >= 12 and
-/// Clang >= 14 on x86 use vector registers (SSE2 at plain -O2, AVX / AVX2 / AVX-512 when your
-/// -m flags enable them); other compilers and targets get the plain code anyway.
+/// @def DUALQUAT_SIMD
+/// @brief 1 where the library uses vector registers, else 0 (not to be defined by users).
+///
+/// DUALQUAT_NO_SIMD is the one opt-out of the library's SIMD code: define it (before the first
+/// include) and every function, scalar and batch, runs plain C++ on plain members. Without it,
+/// GCC >= 12 and Clang >= 14 on x86 use vector registers (SSE2 at plain -O2, AVX / AVX2 / AVX-512
+/// when your -m flags enable them); other compilers and targets get the plain code anyway.
 #if !defined(DUALQUAT_NO_SIMD) && defined(__SSE2__) &&                \
     ((defined(__clang__) && __clang_major__ >= 14) ||                 \
      (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12)) && \
@@ -58,6 +64,7 @@
 #define DUALQUAT_SIMD 0
 #endif
 
+/// @cond INTERNAL
 // The instruction set the code is compiled for, as one token.
 #if defined(__AVX512F__)
 #define DUALQUAT_ABI_ISA avx512
@@ -89,6 +96,7 @@
 
 #define DUALQUAT_CAT5_(a, b, c, d, e) a##_##b##_##c##_##d##_##e
 #define DUALQUAT_CAT5(a, b, c, d, e) DUALQUAT_CAT5_(a, b, c, d, e)
+/// @endcond
 /// @def DUALQUAT_ABI
 /// @brief The inline namespace of every function of the library, named from the configuration
 /// (e.g. `dualquat::abi_simd_avx2fma_abort_ieee::sclerp<float>`): the registers, the
@@ -100,6 +108,8 @@
 /// so your own functions taking them link across such files.
 #define DUALQUAT_ABI \
     DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, DUALQUAT_ABI_MATH)
+
+/// @cond INTERNAL
 
 // Forced inlining of the kernels' building blocks, only when optimizing: at -O0 (debug
 // builds, sanitizers) it only multiplies compile time and memory.
@@ -134,6 +144,8 @@
 #define DUALQUAT_NOINLINE
 #endif
 
+/// @endcond
+
 namespace dualquat {
 
 namespace detail {
@@ -145,6 +157,7 @@ inline namespace DUALQUAT_ABI {
 /// flags, an unoptimized build (where they are calls) may run the -mavx2 file's copy from a file
 /// built for SSE2. These call the compilers' builtins (inline instructions or the C library's
 /// own functions) from inside the ABI namespace.
+/// @cond INTERNAL
 namespace math {
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -249,6 +262,7 @@ template <class T>
 inline constexpr T denorm_min = std::numeric_limits<T>::denorm_min();
 
 }  // namespace math
+/// @endcond
 
 [[noreturn]] inline void assertion_failed(const char* cond, const char* msg, const char* file,
                                           int line) noexcept {

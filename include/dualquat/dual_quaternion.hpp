@@ -25,41 +25,48 @@ namespace dualquat {
 /// `a * b` applies b first, like matrices.
 template <class T>
 struct DualQuaternion {
-    Quaternion<T> real, dual;
+    Quaternion<T> real;  ///< r, the rotation
+    Quaternion<T> dual;  ///< d = 1/2 t r, the translation t
 
+    /// 1 + eps 0: no motion.
     [[nodiscard]] DUALQUAT_MEMBER static constexpr DualQuaternion identity() noexcept {
         return {Quaternion<T>::identity(), {T(0), T(0), T(0), T(0)}};
     }
 };
 
-using DualQuaternionf = DualQuaternion<float>;
-using DualQuaterniond = DualQuaternion<double>;
+using DualQuaternionf = DualQuaternion<float>;   ///< DualQuaternion in float
+using DualQuaterniond = DualQuaternion<double>;  ///< DualQuaternion in double
 
 /// @brief A dual number a + eps b (the type of the dual-quaternion norm).
 template <class T>
 struct DualNumber {
-    T real, dual;
+    T real;  ///< a
+    T dual;  ///< b
 };
 
-using DualNumberf = DualNumber<float>;
-using DualNumberd = DualNumber<double>;
+using DualNumberf = DualNumber<float>;   ///< DualNumber in float
+using DualNumberd = DualNumber<double>;  ///< DualNumber in double
 
 inline namespace DUALQUAT_ABI {
 
+/// Exact comparison, componentwise.
 template <class T>
 [[nodiscard]] constexpr bool operator==(const DualNumber<T>& a, const DualNumber<T>& b) noexcept {
     return detail::equal(a.real, b.real) && detail::equal(a.dual, b.dual);
 }
+/// !(a == b).
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const DualNumber<T>& a, const DualNumber<T>& b) noexcept {
     return !(a == b);
 }
 
+/// Componentwise sum.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator+(
     const DualQuaternion<T>& a, const DualQuaternion<T>& b) noexcept {
     return {a.real + b.real, a.dual + b.dual};
 }
+/// Componentwise difference.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator-(
     const DualQuaternion<T>& a, const DualQuaternion<T>& b) noexcept {
@@ -71,11 +78,13 @@ template <class T>
     const DualQuaternion<T>& a) noexcept {
     return {-a.real, -a.dual};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(
     scalar_t<T> s, const DualQuaternion<T>& a) noexcept {
     return {s * a.real, s * a.dual};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
                                                                     scalar_t<T> s) noexcept {
@@ -107,6 +116,7 @@ template <class T>
                                         const DualQuaternion<T>& b) noexcept {
     return a.real == b.real && a.dual == b.dual;
 }
+/// !(a == b).
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const DualQuaternion<T>& a,
                                         const DualQuaternion<T>& b) noexcept {

@@ -23,6 +23,8 @@
 
 namespace dualquat {
 
+/// @brief A value of type V, or the message that says why there is none (see the file
+/// comment for the error policy).
 template <class V>
 class Expected {
 public:
@@ -39,7 +41,9 @@ public:
         return e;
     }
 
+    /// Whether there is a value.
     [[nodiscard]] bool has_value() const noexcept { return value_.has_value(); }
+    /// has_value().
     explicit operator bool() const noexcept { return has_value(); }
 
     /// The value. @pre has_value(); without one it throws std::bad_optional_access (checks off
@@ -48,17 +52,23 @@ public:
         DUALQUAT_ASSERT(has_value(), "Expected::value(): no value; read error() for why");
         return value_.value();
     }
+    /// The value (const). @pre has_value().
     [[nodiscard]] const V& value() const& {
         DUALQUAT_ASSERT(has_value(), "Expected::value(): no value; read error() for why");
         return value_.value();
     }
+    /// The value, moved out. @pre has_value().
     [[nodiscard]] V&& value() && {
         DUALQUAT_ASSERT(has_value(), "Expected::value(): no value; read error() for why");
         return std::move(value_).value();
     }
+    /// value().
     [[nodiscard]] V& operator*() & { return value(); }
+    /// value().
     [[nodiscard]] const V& operator*() const& { return value(); }
+    /// &value().
     [[nodiscard]] V* operator->() { return &value(); }
+    /// &value().
     [[nodiscard]] const V* operator->() const { return &value(); }
 
     /// Why there is no value; empty when there is one.

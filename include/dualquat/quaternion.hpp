@@ -20,7 +20,10 @@ namespace dualquat {
 /// w last; the adapters convert by field name.) q and -q are the same rotation.
 template <class T>
 struct Quaternion {
-    T w, x, y, z;
+    T w;  ///< the scalar part (cos of half the angle for a rotation)
+    T x;  ///< i component
+    T y;  ///< j component
+    T z;  ///< k component
 
     /// (1, 0, 0, 0): no rotation.
     [[nodiscard]] DUALQUAT_MEMBER static constexpr Quaternion identity() noexcept {
@@ -28,8 +31,8 @@ struct Quaternion {
     }
 };
 
-using Quaternionf = Quaternion<float>;
-using Quaterniond = Quaternion<double>;
+using Quaternionf = Quaternion<float>;   ///< Quaternion in float
+using Quaterniond = Quaternion<double>;  ///< Quaternion in double
 
 namespace detail {
 inline namespace DUALQUAT_ABI {
@@ -133,26 +136,31 @@ template <class T>
     return {q.x, q.y, q.z};
 }
 
+/// Componentwise sum.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator+(const Quaternion<T>& a,
                                                                 const Quaternion<T>& b) noexcept {
     return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
 }
+/// Componentwise difference.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator-(const Quaternion<T>& a,
                                                                 const Quaternion<T>& b) noexcept {
     return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
 }
+/// Componentwise negation.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator-(const Quaternion<T>& a) noexcept {
     return {-a.w, -a.x, -a.y, -a.z};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(scalar_t<T> s,
                                                                 const Quaternion<T>& a) noexcept {
     const T k = s;
     return {k * a.w, k * a.x, k * a.y, k * a.z};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const Quaternion<T>& a,
                                                                 scalar_t<T> s) noexcept {
@@ -174,6 +182,7 @@ template <class T>
     return detail::equal(a.w, b.w) && detail::equal(a.x, b.x) && detail::equal(a.y, b.y) &&
            detail::equal(a.z, b.z);
 }
+/// !(a == b).
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
     return !(a == b);
@@ -193,6 +202,7 @@ template <class T>
     return {q.w, -q.x, -q.y, -q.z};
 }
 
+/// The Euclidean norm |q| = sqrt(q . q).
 template <class T>
 [[nodiscard]] T norm(const Quaternion<T>& q) noexcept {
     return detail::math::sqrt(dot(q, q));

@@ -22,12 +22,14 @@ namespace dualquat {
 /// The point of the line nearest the origin is l x m. `distance` is a length; the pitch is d / theta.
 template <class T>
 struct ScrewParameters {
-    T angle, distance;
-    Vector3<T> direction, moment;
+    T angle;               ///< theta, radians
+    T distance;            ///< d, along the axis
+    Vector3<T> direction;  ///< l, unit
+    Vector3<T> moment;     ///< m = p x l
 };
 
-using ScrewParametersf = ScrewParameters<float>;
-using ScrewParametersd = ScrewParameters<double>;
+using ScrewParametersf = ScrewParameters<float>;   ///< ScrewParameters in float
+using ScrewParametersd = ScrewParameters<double>;  ///< ScrewParameters in double
 
 inline namespace DUALQUAT_ABI {
 

@@ -14,33 +14,40 @@ namespace dualquat {
 /// @brief Three components, public, in this order. A plain aggregate: `Vector3<double>{1, 2, 3}`.
 template <class T>
 struct Vector3 {
-    T x, y, z;
+    T x;  ///< first component
+    T y;  ///< second component
+    T z;  ///< third component
 };
 
-using Vector3f = Vector3<float>;
-using Vector3d = Vector3<double>;
+using Vector3f = Vector3<float>;   ///< Vector3 in float
+using Vector3d = Vector3<double>;  ///< Vector3 in double
 
 inline namespace DUALQUAT_ABI {
 
+/// Componentwise sum.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator+(const Vector3<T>& a,
                                                              const Vector3<T>& b) noexcept {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
+/// Componentwise difference.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator-(const Vector3<T>& a,
                                                              const Vector3<T>& b) noexcept {
     return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
+/// Componentwise negation.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator-(const Vector3<T>& a) noexcept {
     return {-a.x, -a.y, -a.z};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(scalar_t<T> s,
                                                              const Vector3<T>& a) noexcept {
     return {s * a.x, s * a.y, s * a.z};
 }
+/// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(const Vector3<T>& a,
                                                              scalar_t<T> s) noexcept {
@@ -58,15 +65,18 @@ template <class T>
 [[nodiscard]] constexpr bool operator==(const Vector3<T>& a, const Vector3<T>& b) noexcept {
     return detail::equal(a.x, b.x) && detail::equal(a.y, b.y) && detail::equal(a.z, b.z);
 }
+/// !(a == b).
 template <class T>
 [[nodiscard]] constexpr bool operator!=(const Vector3<T>& a, const Vector3<T>& b) noexcept {
     return !(a == b);
 }
 
+/// The dot product a . b.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
+/// The cross product a x b (right-handed).
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> cross(const Vector3<T>& a,
                                                          const Vector3<T>& b) noexcept {
