@@ -14,6 +14,15 @@ elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     -Wno-c++98-compat-pedantic -Wno-padded -Wno-documentation-unknown-command)
 endif()
 add_test(NAME strict.user_translation_unit COMMAND dualquat_strict_user)
+
+# ---- the README's function table names every public function (tools/check_function_table.py).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME readme.function_table
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_function_table.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(readme.function_table PROPERTIES LABELS unit)
+endif()
 set_tests_properties(strict.user_translation_unit PROPERTIES LABELS unit)
 
 # ---- unit tests: every tests/test_*.cpp (+ the doctest main) in one executable.
