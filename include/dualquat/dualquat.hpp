@@ -4,6 +4,7 @@
 /// @file
 /// @brief Everything of dualquat except the GLM adapter (<dualquat/glm.hpp>).
 
+#include <dualquat/blend.hpp>
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
 #include <dualquat/dual_quaternion.hpp>
