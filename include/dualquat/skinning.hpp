@@ -52,8 +52,9 @@ using Matrix3x4 = std::array<T, 12>;
 template <class T>
 using Matrix3x3 = std::array<T, 9>;
 
-/// Read-only 3-vectors: vertex i's (x, y, z) at byte offset i * stride from data. data ==
-/// nullptr: the stream is absent (normals and tangents are optional).
+/// Read-only 3-vectors: vertex i's (x, y, z) at byte offset i * stride from data (data and
+/// stride aligned to alignof(T), as glTF's accessors are). data == nullptr: the stream is absent
+/// (normals and tangents are optional).
 template <class T>
 struct Vec3Stream {
     const T* data = nullptr;
@@ -106,61 +107,82 @@ using dualquat::detail::accumulate;
 using dualquat::detail::hemisphere_sign;
 using dualquat::detail::weighted;
 
-// Strided access through memcpy: any byte stride and alignment, no aliasing question, and a
-// plain load or store after optimization.
+// Strided access: vertex i's element at byte offset i * stride, read and written as T (the
+// streams' bases and strides are multiples of alignof(T), as glTF requires of its accessors).
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE const unsigned char* bytes(const T* p) noexcept {
     return static_cast<const unsigned char*>(static_cast<const void*>(p));
 }
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE unsigned char* bytes(T* p) noexcept {
-    return static_cast<unsigned char*>(static_cast<void*>(p));
+[[nodiscard]] DUALQUAT_INLINE const T* element(const T* base, std::size_t stride,
+                                               std::size_t i) noexcept {
+    return static_cast<const T*>(static_cast<const void*>(bytes(base) + i * stride));
+}
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE T* element(T* base, std::size_t stride, std::size_t i) noexcept {
+    return static_cast<T*>(
+        static_cast<void*>(static_cast<unsigned char*>(static_cast<void*>(base)) + i * stride));
 }
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE Vector3<T> load3(const Vec3Stream<T>& s, std::size_t i) noexcept {
-    T v[3];
-    std::memcpy(v, bytes(s.data) + i * s.stride, sizeof v);
+    const T* v = element(s.data, s.stride, i);
     return {v[0], v[1], v[2]};
 }
 template <class T>
 DUALQUAT_INLINE void store3(const Vec3Out<T>& s, std::size_t i, const Vector3<T>& x) noexcept {
-    const T v[3] = {x.x, x.y, x.z};
-    std::memcpy(bytes(s.data) + i * s.stride, v, sizeof v);
+    T* v = element(s.data, s.stride, i);
+    v[0] = x.x;
+    v[1] = x.y;
+    v[2] = x.z;
 }
 
+// Loops over the K influences and the matrix elements, unrolled completely: the per-influence
+// arrays are then indexed by constants only and stay in registers (GCC -O2 unrolls none of them
+// by itself, and a blended matrix accumulated in memory costs a store-to-load chain per term).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQUAT_SKIN_UNROLL _Pragma("GCC unroll 16")
+#else
+#define DUALQUAT_SKIN_UNROLL
+#endif
+
 /// Vertex i's influences: bone indices (clamped into the palette, so that with checks off a bad
-/// index reads a wrong bone, never outside the palette) and weights.
+/// index reads a wrong bone, never outside the palette), weights, the pivot (the first influence
+/// of the largest weight, docs/math.md §8.1: |b_r| >= max w_j) and the sum of the weights.
 template <std::size_t K, class I, class T>
 struct VertexInfluences {
     std::size_t bone[K];
     T w[K];
+    std::size_t pivot_bone;
+    T pivot_w;
+    T total;
 };
 template <std::size_t K, class I, class T>
 [[nodiscard]] DUALQUAT_INLINE VertexInfluences<K, I, T> load_influences(const Influences<I, T>& inf,
                                                                         std::size_t i,
                                                                         std::size_t bones) {
-    I idx[K];
+    const I* idx = element(inf.indices, inf.index_stride, i);
+    const T* w = element(inf.weights, inf.weight_stride, i);
     VertexInfluences<K, I, T> v;
-    std::memcpy(idx, bytes(inf.indices) + i * inf.index_stride, sizeof idx);
-    std::memcpy(v.w, bytes(inf.weights) + i * inf.weight_stride, sizeof v.w);
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
+        v.w[j] = w[j];
         const std::size_t b = static_cast<std::size_t>(idx[j]);
         DUALQUAT_ASSERT(b < bones,
                         "batch::skin: a bone index is outside the palette; check the "
                         "mesh with batch::try_check_influences()");
         v.bone[j] = b < bones ? b : bones - 1;
     }
-    return v;
-}
-
-/// The first influence of the largest weight (docs/math.md §8.1: |b_r| >= max w_j).
-template <std::size_t K, class T>
-[[nodiscard]] DUALQUAT_INLINE std::size_t largest(const T (&w)[K]) noexcept {
-    std::size_t k = 0;
+    v.pivot_bone = v.bone[0];
+    v.pivot_w = v.w[0];
+    v.total = v.w[0];
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        k = w[j] > w[k] ? j : k;
+        const bool larger = v.w[j] > v.pivot_w;
+        v.pivot_bone = larger ? v.bone[j] : v.pivot_bone;
+        v.pivot_w = larger ? v.w[j] : v.pivot_w;
+        v.total = v.total + v.w[j];
     }
-    return k;
+    return v;
 }
 
 // ---- the per-vertex math, written once over the arithmetic type A (the scalar T here).
@@ -176,18 +198,16 @@ template <std::size_t K, class T>
 template <std::size_t K, class A, class I>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_vertex_pose(
     const DualQuaternion<A>* palette, const VertexInfluences<K, I, A>& v) noexcept {
-    const std::size_t p = largest<K>(v.w);
-    const DualQuaternion<A>& zp = palette[v.bone[p]];
+    const DualQuaternion<A>& zp = palette[v.pivot_bone];
     const DualQuaternion<A>& z0 = palette[v.bone[0]];
     DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * v.w[0]), z0);
-    A total = v.w[0];
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
         const DualQuaternion<A>& z = palette[v.bone[j]];
         accumulate(b, A(hemisphere_sign(z.real, zp.real) * v.w[j]), z);
-        total = total + v.w[j];
     }
     const A inv = A(1) / std::sqrt(dot(b.real, b.real));
-    return total == v.w[p] ? zp : DualQuaternion<A>{inv * b.real, inv * b.dual};
+    return v.total == v.pivot_w ? zp : DualQuaternion<A>{inv * b.real, inv * b.dual};
 }
 
 /// The blended 3x4 matrix sum_j w_j M_j (LBS).
@@ -196,11 +216,14 @@ template <std::size_t K, class A, class I>
                                                       const VertexInfluences<K, I, A>& v) noexcept {
     Matrix3x4<A> m;
     const Matrix3x4<A>& m0 = palette[v.bone[0]];
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 12; ++e) {
         m[e] = v.w[0] * m0[e];
     }
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
         const Matrix3x4<A>& mj = palette[v.bone[j]];
+        DUALQUAT_SKIN_UNROLL
         for (std::size_t e = 0; e < 12; ++e) {
             m[e] = m[e] + v.w[j] * mj[e];
         }
@@ -211,14 +234,19 @@ template <std::size_t K, class A, class I>
 template <std::size_t K, class A, class I>
 [[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> matrix_sum(const std::array<A, 16>* palette,
                                                       const VertexInfluences<K, I, A>& v) noexcept {
-    Matrix3x4<A> m{};
-    for (std::size_t j = 0; j < K; ++j) {
+    // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
+    Matrix3x4<A> m;
+    const std::array<A, 16>& m0 = palette[v.bone[0]];
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t e = 0; e < 12; ++e) {
+        m[e] = v.w[0] * m0[4 * (e % 4) + e / 4];
+    }
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
         const std::array<A, 16>& mj = palette[v.bone[j]];
-        for (std::size_t r = 0; r < 3; ++r) {
-            for (std::size_t c = 0; c < 4; ++c) {
-                m[4 * r + c] =
-                    j == 0 ? v.w[0] * mj[4 * c + r] : m[4 * r + c] + v.w[j] * mj[4 * c + r];
-            }
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t e = 0; e < 12; ++e) {
+            m[e] = m[e] + v.w[j] * mj[4 * (e % 4) + e / 4];
         }
     }
     return m;
@@ -244,24 +272,25 @@ template <class A>
 template <std::size_t K, class A, class I>
 [[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> scale_sum(const Matrix3x3<A>* palette,
                                                      const VertexInfluences<K, I, A>& v) noexcept {
+    if (v.total == v.pivot_w) {
+        return palette[v.pivot_bone];
+    }
     Matrix3x3<A> s;
     const Matrix3x3<A>& s0 = palette[v.bone[0]];
-    A total = v.w[0];
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 9; ++e) {
         s[e] = v.w[0] * s0[e];
     }
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
         const Matrix3x3<A>& sj = palette[v.bone[j]];
+        DUALQUAT_SKIN_UNROLL
         for (std::size_t e = 0; e < 9; ++e) {
             s[e] = s[e] + v.w[j] * sj[e];
         }
-        total = total + v.w[j];
     }
-    const std::size_t p = largest<K>(v.w);
-    if (total == v.w[p]) {
-        return palette[v.bone[p]];
-    }
-    const A inv = A(1) / total;
+    const A inv = A(1) / v.total;
+    DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 9; ++e) {
         s[e] = inv * s[e];
     }
@@ -347,9 +376,11 @@ DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
     }
 }
 
+// The loops take the streams by value: a stream read through a reference would be reloaded
+// after every store of an output (which may alias it, as far as the compiler knows).
 template <std::size_t K, class T, class I>
-void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
-                  const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
+void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T> inf,
+                  const SkinInput<T> in, const SkinOutput<T> out, std::size_t bones,
                   std::size_t n) {
     const Present has = present(in, out);
     for (std::size_t i = 0; i < n; ++i) {
@@ -367,8 +398,8 @@ void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
 
 template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
-                         const Influences<I, T>& inf, const SkinInput<T>& in,
-                         const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
+                         const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
+                         std::size_t bones, std::size_t n) {
     const Present has = present(in, out);
     for (std::size_t i = 0; i < n; ++i) {
         const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
@@ -390,8 +421,8 @@ void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* sca
 }
 
 template <std::size_t K, class M, class T, class I>
-void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
-                   const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
+void skin_lbs_loop(const M* palette, const Influences<I, T> inf, const SkinInput<T> in,
+                   const SkinOutput<T> out, std::size_t bones, std::size_t n) {
     const Present has = present(in, out);
     for (std::size_t i = 0; i < n; ++i) {
         const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);

@@ -1,0 +1,222 @@
+// Skinning: dualquat::batch::skin_dq (DQS) and skin_lbs (LBS, 3x4 palette) on a generated mesh
+// (16384 vertices, 64 bones, 4 influences, positions + normals), against straightforward GLM
+// loops of the same work in the same binary: glm::mat4 LBS (blend four mat4, multiply vec4s) and
+// glm::dualquat DQS (sum with the hemisphere flip, glm::normalize, dq * vec3, real * vec3).
+// One item = one skinned vertex (position and normal).
+//
+// Targets (the issue): DQS <= 1.3x our LBS; our LBS <= 0.5x GLM's mat4 LBS; DQS <= 1/3 of GLM's
+// DQS. The rows "skin_dqs/dualquat" and "skin_dqs/dualquat_vs_glm" run the same kernel, one
+// against each baseline.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <dualquat/skinning.hpp>
+
+#include "bench_common.hpp"
+
+namespace dqbench {
+namespace {
+
+namespace db = dualquat::batch;
+
+constexpr std::size_t skin_vertices = 16384;
+constexpr std::size_t skin_bones = 64;
+constexpr std::size_t skin_k = 4;
+constexpr int section_skinning = 40;
+
+template <class T>
+struct SkinScene {
+    std::vector<T> pos, nrm, w;
+    std::vector<std::uint16_t> idx;
+    std::vector<DQ<T>> dqs;
+    std::vector<db::Matrix3x4<T>> m34;
+    std::vector<glm::mat<4, 4, T, glm::defaultp>> mat4;
+    std::vector<GlmDQ<T>> glm_dqs;
+    std::vector<T> out_pos, out_nrm;
+
+    SkinScene() {
+        std::mt19937_64 bits(4242);
+        const auto uniform = [&](double lo, double hi) {
+            return lo + (hi - lo) * static_cast<double>(bits() >> 11) * 0x1p-53;
+        };
+        // Bones: rotations within ~1 rad of each other (an animated rig), translations up to 1.
+        for (std::size_t b = 0; b < skin_bones; ++b) {
+            const double ax = uniform(-1, 1), ay = uniform(-1, 1), az = uniform(-1, 1);
+            const double len = std::sqrt(ax * ax + ay * ay + az * az) + 1e-9;
+            const double half = 0.5 * uniform(0, 1.0);
+            const dq::Quaternion<T> r{static_cast<T>(std::cos(half)),
+                                      static_cast<T>(std::sin(half) * ax / len),
+                                      static_cast<T>(std::sin(half) * ay / len),
+                                      static_cast<T>(std::sin(half) * az / len)};
+            const dq::Vector3<T> t{static_cast<T>(uniform(-1, 1)), static_cast<T>(uniform(-1, 1)),
+                                   static_cast<T>(uniform(-1, 1))};
+            const DQ<T> z = dq::normalize(dq::from_rotation_translation(r, t));
+            dqs.push_back(z);
+            const std::array<T, 16> m = dq::to_matrix(z);
+            m34.push_back(
+                {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
+            glm::mat<4, 4, T, glm::defaultp> g(T(1));
+            for (int c = 0; c < 4; ++c) {
+                for (int rr = 0; rr < 4; ++rr) g[c][rr] = m[std::size_t(4 * c + rr)];
+            }
+            mat4.push_back(g);
+            GlmDQ<T> gd;
+            gd.real = glm::qua<T, glm::defaultp>(z.real.w, z.real.x, z.real.y, z.real.z);
+            gd.dual = glm::qua<T, glm::defaultp>(z.dual.w, z.dual.x, z.dual.y, z.dual.z);
+            glm_dqs.push_back(gd);
+        }
+        for (std::size_t i = 0; i < skin_vertices; ++i) {
+            for (int c = 0; c < 3; ++c) pos.push_back(static_cast<T>(uniform(-1, 1)));
+            const double nx = uniform(-1, 1), ny = uniform(-1, 1), nz = uniform(-1, 1);
+            const double nl = std::sqrt(nx * nx + ny * ny + nz * nz) + 1e-9;
+            nrm.push_back(static_cast<T>(nx / nl));
+            nrm.push_back(static_cast<T>(ny / nl));
+            nrm.push_back(static_cast<T>(nz / nl));
+            double ws[skin_k], sum = 0;
+            for (double& x : ws) {
+                x = uniform(0.01, 1);
+                sum += x;
+            }
+            // Neighbouring bones, as on a real mesh (palette reads stay in cache either way).
+            const std::size_t base = static_cast<std::size_t>(uniform(0, skin_bones - skin_k));
+            for (std::size_t j = 0; j < skin_k; ++j) {
+                w.push_back(static_cast<T>(ws[j] / sum));
+                idx.push_back(static_cast<std::uint16_t>(base + j));
+            }
+        }
+        out_pos.resize(pos.size());
+        out_nrm.resize(nrm.size());
+    }
+
+    db::Influences<std::uint16_t, T> influences() const {
+        return {idx.data(), skin_k * sizeof(std::uint16_t), w.data(), skin_k * sizeof(T), skin_k};
+    }
+    db::SkinInput<T> input() const { return {{pos.data()}, {nrm.data()}, {}}; }
+    db::SkinOutput<T> output() { return {{out_pos.data()}, {out_nrm.data()}, {}}; }
+};
+
+template <class T>
+SkinScene<T>& scene() {
+    static SkinScene<T> s;
+    return s;
+}
+
+template <class T>
+void finish(benchmark::State& state, SkinScene<T>& s) {
+    benchmark::DoNotOptimize(s.out_pos.data());
+    benchmark::DoNotOptimize(s.out_nrm.data());
+    benchmark::ClobberMemory();
+    (void)state;
+}
+
+template <class T>
+void BM_skin_dqs(benchmark::State& state) {
+    SkinScene<T>& s = scene<T>();
+    const auto inf = s.influences();
+    for (auto _ : state) {
+        db::skin_dq(s.dqs.data(), inf, s.input(), s.output(), skin_bones, skin_vertices);
+        finish(state, s);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
+}
+
+template <class T>
+void BM_skin_lbs(benchmark::State& state) {
+    SkinScene<T>& s = scene<T>();
+    const auto inf = s.influences();
+    for (auto _ : state) {
+        db::skin_lbs(s.m34.data(), inf, s.input(), s.output(), skin_bones, skin_vertices);
+        finish(state, s);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
+}
+
+// What a user writes with GLM: blend four mat4 with the weights, transform vec4(p, 1), vec4(n, 0).
+template <class T>
+void BM_skin_lbs_glm(benchmark::State& state) {
+    SkinScene<T>& s = scene<T>();
+    using V3 = glm::vec<3, T, glm::defaultp>;
+    using V4 = glm::vec<4, T, glm::defaultp>;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < skin_vertices; ++i) {
+            const std::uint16_t* j = &s.idx[skin_k * i];
+            const T* w = &s.w[skin_k * i];
+            const glm::mat<4, 4, T, glm::defaultp> m = w[0] * s.mat4[j[0]] + w[1] * s.mat4[j[1]] +
+                                                       w[2] * s.mat4[j[2]] + w[3] * s.mat4[j[3]];
+            const V3 p(s.pos[3 * i], s.pos[3 * i + 1], s.pos[3 * i + 2]);
+            const V3 n(s.nrm[3 * i], s.nrm[3 * i + 1], s.nrm[3 * i + 2]);
+            const V4 pp = m * V4(p, T(1));
+            const V4 nn = m * V4(n, T(0));
+            s.out_pos[3 * i] = pp.x;
+            s.out_pos[3 * i + 1] = pp.y;
+            s.out_pos[3 * i + 2] = pp.z;
+            s.out_nrm[3 * i] = nn.x;
+            s.out_nrm[3 * i + 1] = nn.y;
+            s.out_nrm[3 * i + 2] = nn.z;
+        }
+        finish(state, s);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
+}
+
+// What a user writes with GLM's dual quaternions: flip into the first bone's hemisphere, sum,
+// glm::normalize, transform the point with dq * vec3 and the normal with the real part.
+template <class T>
+void BM_skin_dqs_glm(benchmark::State& state) {
+    SkinScene<T>& s = scene<T>();
+    using V3 = glm::vec<3, T, glm::defaultp>;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < skin_vertices; ++i) {
+            const std::uint16_t* j = &s.idx[skin_k * i];
+            const T* w = &s.w[skin_k * i];
+            const GlmDQ<T>& q0 = s.glm_dqs[j[0]];
+            GlmDQ<T> b = q0 * w[0];
+            for (std::size_t k = 1; k < skin_k; ++k) {
+                const GlmDQ<T>& q = s.glm_dqs[j[k]];
+                const T wk = glm::dot(q.real, q0.real) < T(0) ? -w[k] : w[k];
+                b = b + q * wk;
+            }
+            b = glm::normalize(b);
+            const V3 p(s.pos[3 * i], s.pos[3 * i + 1], s.pos[3 * i + 2]);
+            const V3 n(s.nrm[3 * i], s.nrm[3 * i + 1], s.nrm[3 * i + 2]);
+            const V3 pp = b * p;
+            const V3 nn = b.real * n;
+            s.out_pos[3 * i] = pp.x;
+            s.out_pos[3 * i + 1] = pp.y;
+            s.out_pos[3 * i + 2] = pp.z;
+            s.out_nrm[3 * i] = nn.x;
+            s.out_nrm[3 * i + 1] = nn.y;
+            s.out_nrm[3 * i + 2] = nn.z;
+        }
+        finish(state, s);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
+}
+
+const dqbench::Registrar rows{[] {
+    const int s = section_skinning;
+    dqbench::add(Row{"skin_lbs", "glm_mat4"}
+                     .as_baseline("glm::mat4 LBS, 4 influences, positions + normals")
+                     .in_section(s),
+                 BM_skin_lbs_glm<float>, BM_skin_lbs_glm<double>);
+    dqbench::add(Row{"skin_lbs", "dualquat"}.versus("skin_lbs/glm_mat4", 0.5).in_section(s),
+                 BM_skin_lbs<float>, BM_skin_lbs<double>);
+    dqbench::add(Row{"skin_dqs", "glm"}
+                     .as_baseline("glm::dualquat DQS: sum, normalize, dq * p")
+                     .in_section(s),
+                 BM_skin_dqs_glm<float>, BM_skin_dqs_glm<double>);
+    dqbench::add(Row{"skin_dqs", "dualquat"}.versus("skin_lbs/dualquat", 1.3).in_section(s),
+                 BM_skin_dqs<float>, BM_skin_dqs<double>);
+    dqbench::add(Row{"skin_dqs", "dualquat_vs_glm"}.versus("skin_dqs/glm", 1.0 / 3.0).in_section(s),
+                 BM_skin_dqs<float>, BM_skin_dqs<double>);
+}};
+
+}  // namespace
+}  // namespace dqbench
