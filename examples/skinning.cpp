@@ -1,10 +1,12 @@
 // A two-bone cylinder twisted by 180 degrees at its joint, skinned with linear blend skinning
-// (blended 4x4 matrices) and with dual-quaternion blending (DLB); writes skinning_rest.obj,
-// skinning_lbs.obj and skinning_dlb.obj into argv[1] (default: the current directory) and prints
-// the volume each loses. LBS collapses the middle into a "candy wrapper"; DLB does not.
+// (blended 4x4 matrices, batch::skin_lbs) and with dual-quaternion skinning (batch::skin_dq, the
+// DLB of the bones per vertex); writes skinning_rest.obj, skinning_lbs.obj and skinning_dlb.obj
+// into argv[1] (default: the current directory) and prints the volume each loses. LBS collapses
+// the middle into a "candy wrapper"; DLB does not.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include <dualquat/dualquat.hpp>
+#include <dualquat/skinning.hpp>
 
 namespace dq = dualquat;
 using V = dq::Vector3d;
@@ -98,20 +101,29 @@ int main(int argc, char** argv) {
     const dq::Quaterniond twist = dq::from_axis_angle(V{1, 0, 0}, pi);
     const Pose bone0 = Pose::identity();
     const Pose bone1 = dq::from_rotation_translation(twist, joint - dq::rotate(twist, joint));
-    const std::array<double, 16> m0 = dq::to_matrix(bone0), m1 = dq::to_matrix(bone1);
+    const std::array<std::array<double, 16>, 2> matrices = {dq::to_matrix(bone0),
+                                                            dq::to_matrix(bone1)};
+    const std::array<Pose, 2> poses = {bone0, bone1};
 
-    Mesh lbs = rest, dlb = rest;
-    for (std::size_t i = 0; i < rest.v.size(); ++i) {
-        const V& p = rest.v[i];
-        const double s = std::clamp(p.x - 0.5, 0.0, 1.0), w = s * s * (3 - 2 * s);  // bone 1
-        std::array<double, 16> m{};  // LBS: blend the matrices, then transform
-        for (std::size_t k = 0; k < 16; ++k) m[k] = (1 - w) * m0[k] + w * m1[k];
-        lbs.v[i] = {m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12],
-                    m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
-                    m[2] * p.x + m[6] * p.y + m[10] * p.z + m[14]};
-        // Dual-quaternion blending of two transforms with weights (1 - w, w) is dlb(., ., w).
-        dlb.v[i] = dq::transform_point(dq::dlb(bone0, bone1, w), p);
+    // Two influences per vertex, bones (0, 1) with weights (1 - w, w), w smooth in x.
+    const std::size_t n = rest.v.size();
+    std::vector<std::uint8_t> joints(2 * n);
+    std::vector<double> weights(2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double s = std::clamp(rest.v[i].x - 0.5, 0.0, 1.0), w = s * s * (3 - 2 * s);
+        joints[2 * i] = 0;
+        joints[2 * i + 1] = 1;
+        weights[2 * i] = 1 - w;
+        weights[2 * i + 1] = w;
     }
+    namespace db = dq::batch;
+    const db::Influences<std::uint8_t, double> inf{joints.data(), 2, weights.data(),
+                                                   2 * sizeof(double), 2};
+    Mesh lbs = rest, dlb = rest;  // the vertices are read and written in place, stride 24 bytes
+    const db::SkinInput<double> in{{&rest.v[0].x, sizeof(V)}, {}, {}};
+    db::skin_lbs(matrices.data(), inf, in, {{&lbs.v[0].x, sizeof(V)}, {}, {}}, 2, n);
+    // DQS of two bones with weights (1 - w, w) is dlb(bone0, bone1, w) per vertex.
+    db::skin_dq(poses.data(), inf, in, {{&dlb.v[0].x, sizeof(V)}, {}, {}}, 2, n);
     write_obj(rest, dir + "skinning_rest.obj");
     write_obj(lbs, dir + "skinning_lbs.obj");
     write_obj(dlb, dir + "skinning_dlb.obj");
