@@ -9,6 +9,8 @@ set(_dq_example_args_skinning "${CMAKE_CURRENT_BINARY_DIR}")
 
 file(GLOB _dq_example_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(SORT _dq_example_srcs)
+# Examples with an optional dependency are added below, when it is found.
+list(REMOVE_ITEM _dq_example_srcs "${CMAKE_CURRENT_SOURCE_DIR}/skinning_character.cpp")
 foreach(_src IN LISTS _dq_example_srcs)
   get_filename_component(_name "${_src}" NAME_WE)
   add_executable(example_${_name} "${_src}")
@@ -20,6 +22,21 @@ foreach(_src IN LISTS _dq_example_srcs)
   add_test(NAME example.${_name} COMMAND example_${_name} ${_dq_example_args_${_name}})
   set_tests_properties(example.${_name} PROPERTIES LABELS example)
 endforeach()
+
+# ---- a real skinned character through Assimp (libassimp-dev), when it is found; the model comes
+# from assimp-testmodels: the test skips (exit 77) when it is not installed.
+find_package(assimp CONFIG QUIET)
+if(TARGET assimp::assimp)
+  add_executable(example_skinning_character skinning_character.cpp)
+  target_include_directories(example_skinning_character PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(example_skinning_character PRIVATE dualquat::dualquat assimp::assimp
+                                                           dualquat::warnings)
+  add_test(NAME example.skinning_character
+           COMMAND example_skinning_character "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(example.skinning_character PROPERTIES LABELS example SKIP_RETURN_CODE 77)
+else()
+  message(STATUS "dualquat: Assimp not found: examples/skinning_character.cpp is not built")
+endif()
 
 # ---- checks of the files the examples write (python3 stdlib only), run after them (fixtures)
 find_package(Python3 COMPONENTS Interpreter)
