@@ -40,3 +40,13 @@ add_custom_target(run_benchmarks
   USES_TERMINAL
   COMMENT "Running dualquat micro-benchmarks"
   VERBATIM)
+
+# The realistic workload of bench_skinning.cpp: a character from assimp-testmodels, read with
+# Assimp, when both are installed.
+find_package(assimp CONFIG QUIET)
+if(TARGET assimp::assimp AND EXISTS "/usr/share/assimp/models/X/Testwuson.X")
+  target_link_libraries(dualquat_bench PRIVATE assimp::assimp)
+  target_include_directories(dualquat_bench PRIVATE "${PROJECT_SOURCE_DIR}/examples")
+  target_compile_definitions(dualquat_bench PRIVATE DUALQUAT_BENCH_HAVE_ASSIMP
+    "DUALQUAT_BENCH_CHARACTER=\"/usr/share/assimp/models/X/Testwuson.X\"")
+endif()

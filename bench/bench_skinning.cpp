@@ -6,7 +6,7 @@
 //
 // Targets (the issue): DQS <= 1.3x our LBS; our LBS <= 0.5x GLM's mat4 LBS; DQS <= 1/3 of GLM's
 // DQS. The rows "skin_dqs/dualquat" and "skin_dqs/dualquat_vs_glm" run the same kernel, one
-// against each baseline.
+// against each baseline. With Assimp (bench/CMakeLists.txt), also a real character's animation.
 
 #include <array>
 #include <cmath>
@@ -16,6 +16,10 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#ifdef DUALQUAT_BENCH_HAVE_ASSIMP
+#include "support/assimp_rig.hpp"
+#endif
 
 #include <dualquat/skinning.hpp>
 
@@ -200,6 +204,60 @@ void BM_skin_dqs_glm(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
 }
 
+#ifdef DUALQUAT_BENCH_HAVE_ASSIMP
+// The realistic workload: Testwuson.X (assimp-testmodels), every one of 31 frames of its first
+// animation skinned per iteration, the bone poses computed before timing. One item = one vertex
+// of one frame. DQS here is the two-phase kernel (the rig's matrices are split into rigid and
+// scale/shear parts), LBS uses the matrices.
+struct CharacterWork {
+    rig::Character c;
+    std::vector<rig::Pose> frames;
+    std::vector<float> out_pos, out_nrm;
+    bool ok = false;
+    CharacterWork() {
+        if (!rig::load(DUALQUAT_BENCH_CHARACTER, c) || c.scene->mNumAnimations == 0) return;
+        const aiAnimation* anim = c.scene->mAnimations[0];
+        for (int f = 0; f <= 30; ++f) {
+            rig::Pose p;
+            if (!rig::pose_at(c, anim, anim->mDuration * f / 30, p)) return;
+            frames.push_back(std::move(p));
+        }
+        out_pos.resize(c.pos.size());
+        out_nrm.resize(c.nrm.size());
+        ok = true;
+    }
+};
+CharacterWork& character() {
+    static CharacterWork w;
+    return w;
+}
+
+template <bool Dqs>
+void BM_character(benchmark::State& state) {
+    CharacterWork& w = character();
+    if (!w.ok) {
+        state.SkipWithError("cannot load " DUALQUAT_BENCH_CHARACTER);
+        return;
+    }
+    const db::SkinInput<float> in{{w.c.pos.data()}, {w.c.nrm.data()}, {}};
+    const db::SkinOutput<float> out{{w.out_pos.data()}, {w.out_nrm.data()}, {}};
+    const std::size_t n = w.c.vertices();
+    for (auto _ : state) {
+        for (const rig::Pose& p : w.frames) {
+            if constexpr (Dqs) {
+                db::skin_dq_scaled(p.rigid.data(), p.scale_shear.data(), w.c.influences(), in, out,
+                                   w.c.bones(), n);
+            } else {
+                db::skin_lbs(p.matrices.data(), w.c.influences(), in, out, w.c.bones(), n);
+            }
+            benchmark::DoNotOptimize(w.out_pos.data());
+            benchmark::ClobberMemory();
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n * w.frames.size()));
+}
+#endif
+
 const dqbench::Registrar rows{[] {
     const int s = section_skinning;
     dqbench::add(Row{"skin_lbs", "glm_mat4"}
@@ -216,6 +274,16 @@ const dqbench::Registrar rows{[] {
                  BM_skin_dqs<float>, BM_skin_dqs<double>);
     dqbench::add(Row{"skin_dqs", "dualquat_vs_glm"}.versus("skin_dqs/glm", 1.0 / 3.0).in_section(s),
                  BM_skin_dqs<float>, BM_skin_dqs<double>);
+#ifdef DUALQUAT_BENCH_HAVE_ASSIMP
+    dqbench::registry().push_back(
+        {Row{"character_lbs", "dualquat"}.describe("Testwuson.X, 31 frames, LBS 4x4").in_section(s),
+         "float", BM_character<false>});
+    dqbench::registry().push_back({Row{"character_dqs", "dualquat"}
+                                       .versus("character_lbs/dualquat", 1.3)
+                                       .describe("Testwuson.X, 31 frames, two-phase DQS")
+                                       .in_section(s),
+                                   "float", BM_character<true>});
+#endif
 }};
 
 }  // namespace
