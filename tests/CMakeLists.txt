@@ -138,3 +138,22 @@ add_test(NAME package.add_subdirectory
           --build-options "-DDUALQUAT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_dq_consumer_opts}
           --test-command consumer)
 set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
+
+# ---- the GLSL skinning kernels (shaders/) against the CPU kernels: a WebGL2 page run in headless
+# Chromium with transform feedback (tests/webgl). Skipped (exit 77) when Chromium is missing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_executable(dualquat_webgl_skinning_page webgl/skinning_page.cpp)
+  target_link_libraries(dualquat_webgl_skinning_page PRIVATE dualquat::dualquat dualquat::warnings)
+  set(_dq_webgl_page "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning.html")
+  set(_dq_webgl_expected "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning_expected.json")
+  add_test(NAME webgl.skinning.page
+           COMMAND dualquat_webgl_skinning_page "${PROJECT_SOURCE_DIR}/shaders" "${_dq_webgl_page}"
+                   "${_dq_webgl_expected}")
+  set_tests_properties(webgl.skinning.page PROPERTIES FIXTURES_SETUP dq_webgl_page LABELS webgl)
+  add_test(NAME webgl.skinning.chromium
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/webgl/check_webgl_skinning.py"
+                   "${_dq_webgl_page}" "${_dq_webgl_expected}")
+  set_tests_properties(webgl.skinning.chromium PROPERTIES
+    FIXTURES_REQUIRED dq_webgl_page LABELS webgl SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
