@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
     // Front view (x right, y up) of the frame where LBS and DQS differ most.
     const std::string svg = dir + "skinning_character.svg";
     std::ofstream s(svg);
+    s.precision(4);  // pixels to 0.1
     float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
     for (std::size_t i = 0; i < n; ++i) {
         x0 = std::min(x0, worst_dqs[3 * i]), x1 = std::max(x1, worst_dqs[3 * i]);
