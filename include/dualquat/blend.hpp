@@ -63,11 +63,15 @@ namespace detail {
 
 /// +1 when the rotation r is in the hemisphere of the pivot (r . pivot >= 0, 0 and NaN
 /// included), -1 otherwise: the factor that flips a pose onto the pivot's side.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T sign_factor(T c) noexcept {
+    return c < T(0) ? T(-1) : T(1);
+}
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE A hemisphere_sign(const Quaternion<A>& r,
                                                 const Quaternion<A>& pivot) noexcept {
     const A c = r.w * pivot.w + r.x * pivot.x + r.y * pivot.y + r.z * pivot.z;
-    return c < A(0) ? A(-1) : A(1);
+    return sign_factor(c);  // -1 for c < 0, else +1 (a SIMD pack supplies its own, by ADL)
 }
 
 /// w z, componentwise (the first term of a weighted sum: no addition to zero, which would turn

@@ -32,6 +32,10 @@
 #include <string>
 #include <type_traits>
 
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && !defined(DUALQUAT_NO_SIMD)
+#include <immintrin.h>
+#endif
+
 #include <dualquat/blend.hpp>
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
@@ -187,27 +191,98 @@ template <std::size_t K, class I, class T>
 
 // ---- the per-vertex math, written once over the arithmetic type A (the scalar T here).
 
+/// The scalar forms of the few operations the per-vertex formulas need beyond + - * (a SIMD pack
+/// supplies its own, found by ADL).
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T reciprocal_sqrt(T x) noexcept {
+    return T(1) / std::sqrt(x);
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T select_equal(T a, T b, T if_equal, T otherwise) noexcept {
+    return a == b ? if_equal : otherwise;
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE T splat_as(T /*type*/, double x) noexcept {
+    return static_cast<T>(x);  // small integers only (exact)
+}
+
 /// The vertex's pose: the blend() of its bones (docs/math.md §6, §8.1),
-/// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the largest weight's bone,
-/// in influence order, then c = b / |b_r|: with it transform_point() and rotate() give the
-/// transform of normalize(b) (the part of b_d along b_r, which normalize() removes, drops out of
-/// both). Where the pivot's weight is the whole sum W (every other weight 0, or below rounding
-/// against it) the blend is that bone: the bone itself is returned, so that a rigidly bound
-/// vertex gets transform_point(bone, x) bit for bit (the renormalization would change only the
-/// bone's own rounding).
+/// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the pivot zp (the bone of the
+/// largest weight), in influence order, then c = b / |b_r|: with it the point and rotation
+/// formulas below give the transform of normalize(b) (the part of b_d along b_r, which
+/// normalize() removes, drops out of both). Where the pivot's weight is the whole sum (every
+/// other weight 0, or below rounding against it) the blend is that bone, and the bone itself is
+/// returned: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
+/// renormalization would change only the bone's own rounding). Written once over the arithmetic
+/// type A: one vertex (A = T) or one vertex per lane (a SIMD pack).
+template <std::size_t K, class A, class PoseOf>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_pose(const PoseOf& bone, const A (&w)[K],
+                                                        const DualQuaternion<A>& zp,
+                                                        const A& pivot_w, const A& total) noexcept {
+    // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
+    const DualQuaternion<A> z0 = bone(0);
+    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * w[0]), z0);
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
+        const DualQuaternion<A> z = bone(j);
+        accumulate(b, A(hemisphere_sign(z.real, zp.real) * w[j]), z);
+    }
+    const A inv = reciprocal_sqrt(b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
+                                  b.real.z * b.real.z);
+    const auto pick = [&](const A& one_bone, const A& blended) {
+        return select_equal(total, pivot_w, one_bone, inv * blended);
+    };
+    return {{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
+             pick(zp.real.z, b.real.z)},
+            {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
+             pick(zp.dual.z, b.dual.z)}};
+}
+
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> cross3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> add3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> sub3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> scale3(const A& s, const Vector3<A>& a) noexcept {
+    return {s * a.x, s * a.y, s * a.z};
+}
+
+/// x' = x + 2 (v x (v x x + w x + v_d) + w v_d - w_d v): transform_point() (conversions.hpp)
+/// over A, with its operations in its order, so that for A = T the two agree bit for bit (the
+/// library's own is not written over packs; tested).
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_point(const DualQuaternion<A>& c,
+                                                  const Vector3<A>& p) noexcept {
+    const Vector3<A> v{c.real.x, c.real.y, c.real.z};
+    const Vector3<A> vd{c.dual.x, c.dual.y, c.dual.z};
+    const A two = splat_as(c.real.w, 2.0);
+    const Vector3<A> inner = add3(add3(cross3(v, p), scale3(c.real.w, p)), vd);
+    return add3(
+        p, scale3(two, sub3(add3(cross3(v, inner), scale3(c.real.w, vd)), scale3(c.dual.w, v))));
+}
+/// R(c_r) n = n + 2 v x (v x n + w n): rotate() (quaternion.hpp) over A, in its order.
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_rotate(const Quaternion<A>& r,
+                                                   const Vector3<A>& n) noexcept {
+    const Vector3<A> v{r.x, r.y, r.z};
+    const Vector3<A> u = add3(cross3(v, n), scale3(r.w, n));
+    return add3(n, scale3(splat_as(r.w, 2.0), cross3(v, u)));
+}
+
+/// One vertex: its bones, then dq_pose().
 template <std::size_t K, class A, class I>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_vertex_pose(
     const DualQuaternion<A>* palette, const VertexInfluences<K, I, A>& v) noexcept {
-    const DualQuaternion<A>& zp = palette[v.pivot_bone];
-    const DualQuaternion<A>& z0 = palette[v.bone[0]];
-    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * v.w[0]), z0);
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const DualQuaternion<A>& z = palette[v.bone[j]];
-        accumulate(b, A(hemisphere_sign(z.real, zp.real) * v.w[j]), z);
-    }
-    const A inv = A(1) / std::sqrt(dot(b.real, b.real));
-    return v.total == v.pivot_w ? zp : DualQuaternion<A>{inv * b.real, inv * b.dual};
+    return dq_pose<K>([&](std::size_t j) { return palette[v.bone[j]]; }, v.w, palette[v.pivot_bone],
+                      v.pivot_w, v.total);
 }
 
 /// The blended 3x4 matrix sum_j w_j M_j (LBS).
@@ -376,6 +451,105 @@ DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
     }
 }
 
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && !defined(DUALQUAT_NO_SIMD)
+#define DUALQUAT_SKIN_LANES 1
+/// Four float lanes (SSE): one vertex per lane, for the formulas above.
+struct Lanes4 {
+    __m128 v;
+};
+DUALQUAT_INLINE Lanes4 operator+(Lanes4 a, Lanes4 b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
+DUALQUAT_INLINE Lanes4 operator-(Lanes4 a, Lanes4 b) noexcept { return {_mm_sub_ps(a.v, b.v)}; }
+DUALQUAT_INLINE Lanes4 operator*(Lanes4 a, Lanes4 b) noexcept { return {_mm_mul_ps(a.v, b.v)}; }
+[[nodiscard]] DUALQUAT_INLINE Lanes4 sign_factor(Lanes4 c) noexcept {
+    // -1 where c < 0, +1 elsewhere (0 and NaN included), as the scalar rule.
+    const __m128 negative = _mm_cmplt_ps(c.v, _mm_setzero_ps());
+    return {_mm_or_ps(_mm_set1_ps(1.0f), _mm_and_ps(negative, _mm_set1_ps(-0.0f)))};
+}
+[[nodiscard]] DUALQUAT_INLINE Lanes4 reciprocal_sqrt(Lanes4 x) noexcept {
+    return {_mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(x.v))};  // both correctly rounded
+}
+[[nodiscard]] DUALQUAT_INLINE Lanes4 select_equal(Lanes4 a, Lanes4 b, Lanes4 if_equal,
+                                                  Lanes4 otherwise) noexcept {
+    const __m128 eq = _mm_cmpeq_ps(a.v, b.v);
+    return {_mm_or_ps(_mm_and_ps(eq, if_equal.v), _mm_andnot_ps(eq, otherwise.v))};
+}
+[[nodiscard]] DUALQUAT_INLINE Lanes4 splat_as(Lanes4 /*type*/, double x) noexcept {
+    return {_mm_set1_ps(static_cast<float>(x))};
+}
+
+/// The poses of four vertices' bones in lanes: lane l of z[c] is component c of pose(l).
+template <class PoseOf>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<Lanes4> gather4(const PoseOf& pose_of) noexcept {
+    const float* p0 = &pose_of(0).real.w;
+    const float* p1 = &pose_of(1).real.w;
+    const float* p2 = &pose_of(2).real.w;
+    const float* p3 = &pose_of(3).real.w;
+    __m128 r0 = _mm_loadu_ps(p0), r1 = _mm_loadu_ps(p1), r2 = _mm_loadu_ps(p2),
+           r3 = _mm_loadu_ps(p3);
+    __m128 d0 = _mm_loadu_ps(p0 + 4), d1 = _mm_loadu_ps(p1 + 4), d2 = _mm_loadu_ps(p2 + 4),
+           d3 = _mm_loadu_ps(p3 + 4);
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    _MM_TRANSPOSE4_PS(d0, d1, d2, d3);
+    return {{{r0}, {r1}, {r2}, {r3}}, {{d0}, {d1}, {d2}, {d3}}};
+}
+
+[[nodiscard]] DUALQUAT_INLINE Vector3<Lanes4> load3x4(const Vec3Stream<float>& s,
+                                                      std::size_t i) noexcept {
+    const float* a = element(s.data, s.stride, i);
+    const float* b = element(s.data, s.stride, i + 1);
+    const float* c = element(s.data, s.stride, i + 2);
+    const float* d = element(s.data, s.stride, i + 3);
+    return {{_mm_setr_ps(a[0], b[0], c[0], d[0])},
+            {_mm_setr_ps(a[1], b[1], c[1], d[1])},
+            {_mm_setr_ps(a[2], b[2], c[2], d[2])}};
+}
+DUALQUAT_INLINE void store3x4(const Vec3Out<float>& s, std::size_t i,
+                              const Vector3<Lanes4>& x) noexcept {
+    alignas(16) float c[3][4];
+    _mm_store_ps(c[0], x.x.v);
+    _mm_store_ps(c[1], x.y.v);
+    _mm_store_ps(c[2], x.z.v);
+    for (std::size_t l = 0; l < 4; ++l) {
+        float* o = element(s.data, s.stride, i + l);
+        o[0] = c[0][l];
+        o[1] = c[1][l];
+        o[2] = c[2][l];
+    }
+}
+
+/// Four vertices i..i+3 in lanes: the same dq_pose(), dq_point() and dq_rotate() as one vertex.
+template <std::size_t K, class I>
+DUALQUAT_INLINE void skin_dq_lanes(const DualQuaternion<float>* palette,
+                                   const Influences<I, float>& inf, const SkinInput<float>& in,
+                                   const SkinOutput<float>& out, std::size_t bones, std::size_t i,
+                                   Present has) {
+    const VertexInfluences<K, I, float> v[4] = {
+        load_influences<K>(inf, i, bones), load_influences<K>(inf, i + 1, bones),
+        load_influences<K>(inf, i + 2, bones), load_influences<K>(inf, i + 3, bones)};
+    Lanes4 w[K];
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 0; j < K; ++j) {
+        w[j] = {_mm_setr_ps(v[0].w[j], v[1].w[j], v[2].w[j], v[3].w[j])};
+    }
+    const auto bone = [&](std::size_t j) {
+        return gather4(
+            [&](std::size_t l) -> const DualQuaternion<float>& { return palette[v[l].bone[j]]; });
+    };
+    const DualQuaternion<Lanes4> zp = gather4(
+        [&](std::size_t l) -> const DualQuaternion<float>& { return palette[v[l].pivot_bone]; });
+    const Lanes4 pivot_w{_mm_setr_ps(v[0].pivot_w, v[1].pivot_w, v[2].pivot_w, v[3].pivot_w)};
+    const Lanes4 total{_mm_setr_ps(v[0].total, v[1].total, v[2].total, v[3].total)};
+    const DualQuaternion<Lanes4> c = dq_pose<K>(bone, w, zp, pivot_w, total);
+    store3x4(out.positions, i, dq_point(c, load3x4(in.positions, i)));
+    if (has.normals) {
+        store3x4(out.normals, i, dq_rotate(c.real, load3x4(in.normals, i)));
+    }
+    if (has.tangents) {
+        store3x4(out.tangents, i, dq_rotate(c.real, load3x4(in.tangents, i)));
+    }
+}
+#endif
+
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
 template <std::size_t K, class T, class I>
@@ -383,15 +557,27 @@ void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T> inf,
                   const SkinInput<T> in, const SkinOutput<T> out, std::size_t bones,
                   std::size_t n) {
     const Present has = present(in, out);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t i = 0;
+#if DUALQUAT_SKIN_LANES
+    if constexpr (std::is_same_v<T, float>) {
+        // Four vertices at a time; an output that aliases its input is read before it is
+        // written, lane by lane, as in the one-vertex loop.
+        const std::size_t blocks = n / 4;
+        for (std::size_t b = 0; b < blocks; ++b) {
+            skin_dq_lanes<K>(palette, inf, in, out, bones, 4 * b, has);
+        }
+        i = 4 * blocks;
+    }
+#endif
+    for (; i < n; ++i) {
         const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
         const DualQuaternion<T> c = dq_vertex_pose<K>(palette, v);
-        store3(out.positions, i, transform_point(c, load3(in.positions, i)));
+        store3(out.positions, i, dq_point(c, load3(in.positions, i)));
         if (has.normals) {
-            store3(out.normals, i, rotate(c.real, load3(in.normals, i)));
+            store3(out.normals, i, dq_rotate(c.real, load3(in.normals, i)));
         }
         if (has.tangents) {
-            store3(out.tangents, i, rotate(c.real, load3(in.tangents, i)));
+            store3(out.tangents, i, dq_rotate(c.real, load3(in.tangents, i)));
         }
     }
 }
@@ -405,9 +591,9 @@ void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* sca
         const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
         const Matrix3x3<T> s = scale_sum<K>(scale_shear, v);      // phase 1: linear
         const DualQuaternion<T> c = dq_vertex_pose<K>(rigid, v);  // phase 2: DLB
-        store3(out.positions, i, transform_point(c, apply3(s, load3(in.positions, i))));
+        store3(out.positions, i, dq_point(c, apply3(s, load3(in.positions, i))));
         if (has.normals) {
-            store3(out.normals, i, rotate(c.real, cofactor_normal(s, load3(in.normals, i))));
+            store3(out.normals, i, dq_rotate(c.real, cofactor_normal(s, load3(in.normals, i))));
         }
         if (has.tangents) {
             // A tangent lies in the surface: it maps like a difference of points, S t, then
@@ -415,7 +601,7 @@ void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* sca
             const Vector3<T> t = apply3(s, load3(in.tangents, i));
             const T len2 = dot(t, t);
             const Vector3<T> tu = len2 > T(0) ? (T(1) / std::sqrt(len2)) * t : t;
-            store3(out.tangents, i, rotate(c.real, tu));
+            store3(out.tangents, i, dq_rotate(c.real, tu));
         }
     }
 }
