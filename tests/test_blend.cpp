@@ -47,14 +47,24 @@ constexpr T reference_tol() {
     return is_float_v<T> ? T(2.4e-6) : T(1e-14);
 }
 
+/// The bit-for-bit claims hold for IEEE arithmetic as written; -ffast-math (reassociation) and
+/// fused multiply-adds (-mfma: contracted differently in blend and in dlb) change the last bits,
+/// and there these checks compare to rounding (4 ulps, translations relative to max(1, |t|)).
+#if defined(__FAST_MATH__) || defined(__FMA__)
+constexpr bool exact_arithmetic = false;
+#else
+constexpr bool exact_arithmetic = true;
+#endif
 template <class T>
 bool bitwise_equal(const dq::DualQuaternion<T>& a, const dq::DualQuaternion<T>& b) {
-    return a == b;  // operator== is exact
+    if (exact_arithmetic) return a == b;  // operator== is exact
+    return a == approx_pose(b, T(4) * std::numeric_limits<T>::epsilon(), 1);
 }
 /// Equal bit for bit, or equal to the negation bit for bit.
 template <class T>
 bool equal_up_to_sign(const dq::DualQuaternion<T>& a, const dq::DualQuaternion<T>& b) {
-    return a == b || a == -b;
+    if (exact_arithmetic) return a == b || a == -b;
+    return a == approx_pose(b, T(4) * std::numeric_limits<T>::epsilon(), 1);
 }
 
 template <class T>

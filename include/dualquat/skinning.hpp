@@ -255,10 +255,15 @@ template <class A>
     return {s * a.x, s * a.y, s * a.z};
 }
 
-/// x' = x + 2 (v x (v x x + w x + v_d) + w v_d - w_d v): transform_point() (conversions.hpp)
-/// over A, with its operations in its order, so that for A = T the two agree bit for bit (the
-/// library's own is not written over packs; tested).
-template <class A>
+/// x' = x + 2 (v x (v x x + w x + v_d) + w v_d - w_d v): for one vertex transform_point() itself,
+/// for lanes the same operations in its order (conversions.hpp's is not written over packs), so
+/// that both agree bit for bit where the compiler contracts neither into fused multiply-adds.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE Vector3<T> dq_point(const DualQuaternion<T>& c,
+                                                  const Vector3<T>& p) noexcept {
+    return transform_point(c, p);
+}
+template <class A, std::enable_if_t<!std::is_floating_point_v<A>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_point(const DualQuaternion<A>& c,
                                                   const Vector3<A>& p) noexcept {
     const Vector3<A> v{c.real.x, c.real.y, c.real.z};
@@ -268,8 +273,14 @@ template <class A>
     return add3(
         p, scale3(two, sub3(add3(cross3(v, inner), scale3(c.real.w, vd)), scale3(c.dual.w, v))));
 }
-/// R(c_r) n = n + 2 v x (v x n + w n): rotate() (quaternion.hpp) over A, in its order.
-template <class A>
+/// R(c_r) n = n + 2 v x (v x n + w n): rotate() (quaternion.hpp), and for lanes the same in its
+/// order.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] DUALQUAT_INLINE Vector3<T> dq_rotate(const Quaternion<T>& r,
+                                                   const Vector3<T>& n) noexcept {
+    return rotate(r, n);
+}
+template <class A, std::enable_if_t<!std::is_floating_point_v<A>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_rotate(const Quaternion<A>& r,
                                                    const Vector3<A>& n) noexcept {
     const Vector3<A> v{r.x, r.y, r.z};
@@ -633,7 +644,9 @@ void skin_lbs_loop(const M* palette, const Influences<I, T> inf, const SkinInput
 /// vertex's bones), and the same rotation for tangents. Weights need not sum to 1. The outputs
 /// do not depend on the signs of the bones, nor (beyond rounding) on the order of the influences.
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
-/// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized).
+/// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
+/// or fused multiply-adds contracted differently in the lanes and in transform_point, to
+/// rounding). Float meshes run four vertices at a time in SSE lanes, the same formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
