@@ -71,7 +71,7 @@ endif()
 # ---- the plain form (DUALQUAT_NO_SIMD: no vector registers, scalar and batch): what compilers
 # without vector extensions, and targets other than x86, run. The accuracy suites again.
 _dq_add_test_executable(dualquat_tests_nosimd
-  test_reference.cpp test_edge_cases.cpp test_robustness.cpp test_batch.cpp)
+  test_reference.cpp test_edge_cases.cpp test_robustness.cpp test_batch.cpp test_skinning.cpp)
 target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS DUALQUAT_NO_SIMD)
 doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
 
@@ -183,4 +183,23 @@ if(Python3_Interpreter_FOUND)
             "${PROJECT_SOURCE_DIR}/README.md")
   set_tests_properties(readme.commands PROPERTIES
     LABELS readme TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
+
+# ---- the GLSL skinning kernels (shaders/) against the CPU kernels: a WebGL2 page run in headless
+# Chromium with transform feedback (tests/webgl). Skipped (exit 77) when Chromium is missing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_executable(dualquat_webgl_skinning_page webgl/skinning_page.cpp)
+  target_link_libraries(dualquat_webgl_skinning_page PRIVATE dualquat::dualquat dualquat::warnings)
+  set(_dq_webgl_page "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning.html")
+  set(_dq_webgl_expected "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning_expected.json")
+  add_test(NAME webgl.skinning.page
+           COMMAND dualquat_webgl_skinning_page "${PROJECT_SOURCE_DIR}/shaders" "${_dq_webgl_page}"
+                   "${_dq_webgl_expected}")
+  set_tests_properties(webgl.skinning.page PROPERTIES FIXTURES_SETUP dq_webgl_page LABELS webgl)
+  add_test(NAME webgl.skinning.chromium
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/webgl/check_webgl_skinning.py"
+                   "${_dq_webgl_page}" "${_dq_webgl_expected}")
+  set_tests_properties(webgl.skinning.chromium PROPERTIES
+    FIXTURES_REQUIRED dq_webgl_page LABELS webgl SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
