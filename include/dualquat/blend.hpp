@@ -26,6 +26,7 @@
 #include <type_traits>
 
 #include <dualquat/config.hpp>
+#include <dualquat/detail/simd.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
@@ -48,7 +49,7 @@ struct MeanDefaults {
     /// four times the rounding floor of one step measured on every reference category
     /// (docs/math.md §8.3); a converged mean is then within the 1e-14 / 2.4e-6 bars.
     [[nodiscard]] static constexpr T tolerance() noexcept {
-        return T(16) * std::numeric_limits<T>::epsilon();
+        return T(16) * ::dualquat::detail::math::epsilon<T>;
     }
     /// The iteration converges linearly (docs/math.md §8.3); poses within a quarter turn of their
     /// mean take at most 12 steps in double. 64 leaves room for spreads near a half turn and ends
@@ -57,21 +58,23 @@ struct MeanDefaults {
 };
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 // ---- the accumulation and the hemisphere rule, written once over the arithmetic type A (the
 // precision T now; a SIMD pack of T when the batch kernels run them in lanes).
 
 /// +1 when the rotation r is in the hemisphere of the pivot (r . pivot >= 0, 0 and NaN
 /// included), -1 otherwise: the factor that flips a pose onto the pivot's side.
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE T sign_factor(T c) noexcept {
-    return c < T(0) ? T(-1) : T(1);
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A sign_factor(const A& c) noexcept {
+    using T = simd::value_t<A>;
+    return simd::negate_where(c < T(0), simd::splat<A>(T(1)));
 }
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE A hemisphere_sign(const Quaternion<A>& r,
                                                 const Quaternion<A>& pivot) noexcept {
     const A c = r.w * pivot.w + r.x * pivot.x + r.y * pivot.y + r.z * pivot.z;
-    return sign_factor(c);  // -1 for c < 0, else +1 (a SIMD pack supplies its own, by ADL)
+    return sign_factor(c);  // -1 for c < 0, else +1
 }
 
 /// w z, componentwise (the first term of a weighted sum: no addition to zero, which would turn
@@ -104,7 +107,8 @@ template <class T, class WeightAt>
     T best = weight(0);
     for (std::size_t i = 1; i < n; ++i) {
         const T w = weight(i);
-        if (w > best || !(best == best)) {  // a NaN first weight is replaced by any number
+        if (w > best || ::dualquat::detail::math::isnan(
+                            best)) {  // a NaN first weight is replaced by any number
             best = w;
             k = i;
         }
@@ -118,7 +122,7 @@ template <class T, class WeightAt>
     bool positive = false;
     for (std::size_t i = 0; i < n; ++i) {
         const T w = weight(i);
-        if (!(w >= T(0) && w <= std::numeric_limits<T>::max())) {
+        if (!(w >= T(0) && w <= ::dualquat::detail::math::max_value<T>)) {
             return false;
         }
         positive = positive || w > T(0);
@@ -164,7 +168,7 @@ template <class T, class PoseAt, class WeightAt>
     // Zero (all weights 0, or negative weights cancelling it) or NaN: no pose to project to.
     // Outside the precondition only; normalize() asserts on it otherwise.
     const T r2 = dot(b.real, b.real);
-    if (!(r2 > T(0)) || !(r2 <= std::numeric_limits<T>::max())) {
+    if (!(r2 > T(0)) || !(r2 <= ::dualquat::detail::math::max_value<T>)) {
         return nan_dual_quaternion<T>();
     }
     return normalize(b);
@@ -172,7 +176,7 @@ template <class T, class PoseAt, class WeightAt>
 
 template <class T>
 [[nodiscard]] T pure_vector_norm(const Quaternion<T>& q) noexcept {
-    return std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    return ::dualquat::detail::math::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
 }
 
 /// mean() on accessors.
@@ -193,7 +197,7 @@ template <class T, class PoseAt, class WeightAt>
     T scale = T(1);  // max(1, |t_i|): |t| = 2 |d| for a unit pose
     for (std::size_t i = 0; i < n; ++i) {
         total += weight(i);
-        scale = std::fmax(scale, T(2) * norm(pose(i).dual));
+        scale = ::dualquat::detail::math::fmax(scale, T(2) * norm(pose(i).dual));
     }
     const T inv_total = T(1) / total;
     for (int it = 1; it <= max_iterations; ++it) {
@@ -209,8 +213,10 @@ template <class T, class PoseAt, class WeightAt>
             }
             accumulate(x, T(weight(i) * inv_total), log(z));
         }
-        const T step = std::fmax(pure_vector_norm(x.real), pure_vector_norm(x.dual) / scale);
-        if (!(step == step)) {  // NaN (checks off): stop, honestly not converged
+        const T step = ::dualquat::detail::math::fmax(pure_vector_norm(x.real),
+                                                      pure_vector_norm(x.dual) / scale);
+        if (::dualquat::detail::math::isnan(
+                step)) {  // NaN (checks off): stop, honestly not converged
             return {nan_dual_quaternion<T>(), it, false};
         }
         const DualQuaternion<T> next = b * exp(x);
@@ -235,7 +241,10 @@ struct pose_scalar<DualQuaternion<T>> {
 template <class C>
 using container_scalar_t = typename pose_scalar<element_of<const C>>::type;
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief DLB of n poses (Kavan et al. 2008), the skinning blend: every pose flipped into the
 /// hemisphere of the pivot (the pose of the largest weight), summed with its weight, and
@@ -367,6 +376,7 @@ template <class Poses, class Weights, class T = detail::container_scalar_t<Poses
                 tolerance, max_iterations, n);
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat
 
 #endif  // DUALQUAT_BLEND_HPP

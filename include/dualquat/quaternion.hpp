@@ -297,7 +297,8 @@ template <class T>
                                                           const Vector3<T>& v) noexcept {
     const Vector3<T> q = vector_part(unit_q);
     const Vector3<T> u = cross(q, v) + unit_q.w * v;
-    return v + T(2) * cross(q, u);
+    const Vector3<T> h = cross(q, u);
+    return v + (h + h);  // 2 h, exactly; written so that T may be a SIMD pack
 }
 
 }  // namespace DUALQUAT_ABI

@@ -32,13 +32,10 @@
 #include <string>
 #include <type_traits>
 
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && !defined(DUALQUAT_NO_SIMD)
-#include <immintrin.h>
-#endif
-
 #include <dualquat/blend.hpp>
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
+#include <dualquat/detail/simd.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/expected.hpp>
 #include <dualquat/quaternion.hpp>
@@ -61,7 +58,7 @@ using Matrix3x3 = std::array<T, 9>;
 /// (normals and tangents are optional).
 template <class T>
 struct Vec3Stream {
-    const T* data = nullptr;
+    const T* data = nullptr;             ///< the first vertex's x; nullptr: absent
     std::size_t stride = 3 * sizeof(T);  ///< bytes from one vertex to the next
 };
 
@@ -69,8 +66,8 @@ struct Vec3Stream {
 /// tangent (its handedness, unchanged by a rotation) stays as it is.
 template <class T>
 struct Vec3Out {
-    T* data = nullptr;
-    std::size_t stride = 3 * sizeof(T);
+    T* data = nullptr;                   ///< the first vertex's x; nullptr: not written
+    std::size_t stride = 3 * sizeof(T);  ///< bytes from one vertex to the next
 };
 
 /// k influences per vertex: vertex i's bone indices are k consecutive I at byte offset
@@ -82,9 +79,9 @@ struct Influences {
     static_assert(std::is_same_v<I, std::uint8_t> || std::is_same_v<I, std::uint16_t> ||
                       std::is_same_v<I, std::uint32_t>,
                   "bone indices are uint8, uint16 or uint32");
-    const I* indices = nullptr;
-    std::size_t index_stride = 0;  ///< bytes; k * sizeof(I) when tightly packed
-    const T* weights = nullptr;
+    const I* indices = nullptr;     ///< vertex 0's k bone indices
+    std::size_t index_stride = 0;   ///< bytes; k * sizeof(I) when tightly packed
+    const T* weights = nullptr;     ///< vertex 0's k weights
     std::size_t weight_stride = 0;  ///< bytes; k * sizeof(T) when tightly packed
     std::size_t k = 4;              ///< influences per vertex, 1..8
 };
@@ -92,20 +89,25 @@ struct Influences {
 /// The rest-pose vertex streams; normals and tangents may be absent.
 template <class T>
 struct SkinInput {
-    Vec3Stream<T> positions, normals, tangents;
+    Vec3Stream<T> positions;  ///< required
+    Vec3Stream<T> normals;    ///< optional (unit vectors)
+    Vec3Stream<T> tangents;   ///< optional
 };
 
 /// The skinned vertex streams; an output is written where both it and its input are present.
 /// An output may be its own input (same data and stride: skinning in place).
 template <class T>
 struct SkinOutput {
-    Vec3Out<T> positions, normals, tangents;
+    Vec3Out<T> positions;  ///< required
+    Vec3Out<T> normals;    ///< written where present in both
+    Vec3Out<T> tangents;   ///< written where present in both
 };
 
 /// The most influences a vertex may have.
 inline constexpr std::size_t max_influences = 8;
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 using dualquat::detail::accumulate;
 using dualquat::detail::hemisphere_sign;
@@ -143,11 +145,13 @@ DUALQUAT_INLINE void store3(const Vec3Out<T>& s, std::size_t i, const Vector3<T>
 // Loops over the K influences and the matrix elements, unrolled completely: the per-influence
 // arrays are then indexed by constants only and stay in registers (GCC -O2 unrolls none of them
 // by itself, and a blended matrix accumulated in memory costs a store-to-load chain per term).
+/// @cond INTERNAL
 #if defined(__GNUC__) || defined(__clang__)
 #define DUALQUAT_SKIN_UNROLL _Pragma("GCC unroll 16")
 #else
 #define DUALQUAT_SKIN_UNROLL
 #endif
+/// @endcond
 
 /// Vertex i's influences: bone indices (clamped into the palette, so that with checks off a bad
 /// index reads a wrong bone, never outside the palette), weights, the pivot (the first influence
@@ -191,20 +195,33 @@ template <std::size_t K, class I, class T>
 
 // ---- the per-vertex math, written once over the arithmetic type A (the scalar T here).
 
-/// The scalar forms of the few operations the per-vertex formulas need beyond + - * (a SIMD pack
-/// supplies its own, found by ADL).
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE T reciprocal_sqrt(T x) noexcept {
-    return T(1) / std::sqrt(x);
+/// The few operations the per-vertex formulas need beyond + - *, for one vertex (A = T) or one
+/// vertex per lane (A a pack of detail/simd.hpp).
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A reciprocal_sqrt(const A& x) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::value_t<A>(1) / simd::sqrt(x);  // both correctly rounded
 }
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE T select_equal(T a, T b, T if_equal, T otherwise) noexcept {
-    return a == b ? if_equal : otherwise;
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A select_equal(const A& a, const A& b, const A& if_equal,
+                                             const A& otherwise) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::select(simd::mask_and(a <= b, a >= b), if_equal, otherwise);
 }
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE T splat_as(T /*type*/, double x) noexcept {
-    return static_cast<T>(x);  // small integers only (exact)
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A splat_as(const A& /*type*/, double x) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::splat<A>(static_cast<simd::value_t<A>>(x));  // small integers only (exact)
 }
+
+#if DUALQUAT_SIMD
+/// Four float lanes (detail/simd.hpp): one vertex per lane, for the formulas above.
+using Lanes4 = ::dualquat::detail::simd::Pack<float, 16, 1>;
+using Reg4 = ::dualquat::detail::simd::reg_t<float, 16>;
+[[nodiscard]] DUALQUAT_INLINE Lanes4 lanes4(float a, float b, float c, float d) noexcept {
+    return {{Reg4{a, b, c, d}}};
+}
+#endif
 
 /// The vertex's pose: the blend() of its bones (docs/math.md §6, §8.1),
 /// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the pivot zp (the bone of the
@@ -238,54 +255,17 @@ template <std::size_t K, class A, class PoseOf>
              pick(zp.dual.z, b.dual.z)}};
 }
 
+/// R(c) p + t and R(c_r) n: transform_point() and rotate(), for one vertex or for lanes (the
+/// library's formulas are written for both).
 template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> cross3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> add3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> sub3(const Vector3<A>& a, const Vector3<A>& b) noexcept {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> scale3(const A& s, const Vector3<A>& a) noexcept {
-    return {s * a.x, s * a.y, s * a.z};
-}
-
-/// x' = x + 2 (v x (v x x + w x + v_d) + w v_d - w_d v): for one vertex transform_point() itself,
-/// for lanes the same operations in its order (conversions.hpp's is not written over packs), so
-/// that both agree bit for bit where the compiler contracts neither into fused multiply-adds.
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE Vector3<T> dq_point(const DualQuaternion<T>& c,
-                                                  const Vector3<T>& p) noexcept {
-    return transform_point(c, p);
-}
-template <class A, std::enable_if_t<!std::is_floating_point_v<A>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_point(const DualQuaternion<A>& c,
                                                   const Vector3<A>& p) noexcept {
-    const Vector3<A> v{c.real.x, c.real.y, c.real.z};
-    const Vector3<A> vd{c.dual.x, c.dual.y, c.dual.z};
-    const A two = splat_as(c.real.w, 2.0);
-    const Vector3<A> inner = add3(add3(cross3(v, p), scale3(c.real.w, p)), vd);
-    return add3(
-        p, scale3(two, sub3(add3(cross3(v, inner), scale3(c.real.w, vd)), scale3(c.dual.w, v))));
+    return transform_point(c, p);
 }
-/// R(c_r) n = n + 2 v x (v x n + w n): rotate() (quaternion.hpp), and for lanes the same in its
-/// order.
-template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
-[[nodiscard]] DUALQUAT_INLINE Vector3<T> dq_rotate(const Quaternion<T>& r,
-                                                   const Vector3<T>& n) noexcept {
-    return rotate(r, n);
-}
-template <class A, std::enable_if_t<!std::is_floating_point_v<A>, int> = 0>
+template <class A>
 [[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_rotate(const Quaternion<A>& r,
                                                    const Vector3<A>& n) noexcept {
-    const Vector3<A> v{r.x, r.y, r.z};
-    const Vector3<A> u = add3(cross3(v, n), scale3(r.w, n));
-    return add3(n, scale3(splat_as(r.w, 2.0), cross3(v, u)));
+    return rotate(r, n);
 }
 
 /// One vertex: its bones, then dq_pose().
@@ -397,7 +377,7 @@ template <class A>
     const Vector3<A> c0{s[0], s[1], s[2]}, c1{s[3], s[4], s[5]}, c2{s[6], s[7], s[8]};
     const Vector3<A> m = n.x * cross(c1, c2) + n.y * cross(c2, c0) + n.z * cross(c0, c1);
     const A len2 = dot(m, m);
-    return len2 > A(0) ? (A(1) / std::sqrt(len2)) * m : m;
+    return len2 > A(0) ? (A(1) / ::dualquat::detail::math::sqrt(len2)) * m : m;
 }
 
 /// What one call transforms, per vertex.
@@ -462,46 +442,30 @@ DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
     }
 }
 
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && !defined(DUALQUAT_NO_SIMD)
+#if DUALQUAT_SIMD
 #define DUALQUAT_SKIN_LANES 1
-/// Four float lanes (SSE): one vertex per lane, for the formulas above.
-struct Lanes4 {
-    __m128 v;
-};
-DUALQUAT_INLINE Lanes4 operator+(Lanes4 a, Lanes4 b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
-DUALQUAT_INLINE Lanes4 operator-(Lanes4 a, Lanes4 b) noexcept { return {_mm_sub_ps(a.v, b.v)}; }
-DUALQUAT_INLINE Lanes4 operator*(Lanes4 a, Lanes4 b) noexcept { return {_mm_mul_ps(a.v, b.v)}; }
-[[nodiscard]] DUALQUAT_INLINE Lanes4 sign_factor(Lanes4 c) noexcept {
-    // -1 where c < 0, +1 elsewhere (0 and NaN included), as the scalar rule.
-    const __m128 negative = _mm_cmplt_ps(c.v, _mm_setzero_ps());
-    return {_mm_or_ps(_mm_set1_ps(1.0f), _mm_and_ps(negative, _mm_set1_ps(-0.0f)))};
-}
-[[nodiscard]] DUALQUAT_INLINE Lanes4 reciprocal_sqrt(Lanes4 x) noexcept {
-    return {_mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(x.v))};  // both correctly rounded
-}
-[[nodiscard]] DUALQUAT_INLINE Lanes4 select_equal(Lanes4 a, Lanes4 b, Lanes4 if_equal,
-                                                  Lanes4 otherwise) noexcept {
-    const __m128 eq = _mm_cmpeq_ps(a.v, b.v);
-    return {_mm_or_ps(_mm_and_ps(eq, if_equal.v), _mm_andnot_ps(eq, otherwise.v))};
-}
-[[nodiscard]] DUALQUAT_INLINE Lanes4 splat_as(Lanes4 /*type*/, double x) noexcept {
-    return {_mm_set1_ps(static_cast<float>(x))};
-}
-
-/// The poses of four vertices' bones in lanes: lane l of z[c] is component c of pose(l).
+/// The poses of four vertices' bones in lanes: lane l of z[c] is component c of pose(l): two
+/// 4x4 transpositions.
 template <class PoseOf>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<Lanes4> gather4(const PoseOf& pose_of) noexcept {
-    const float* p0 = &pose_of(0).real.w;
-    const float* p1 = &pose_of(1).real.w;
-    const float* p2 = &pose_of(2).real.w;
-    const float* p3 = &pose_of(3).real.w;
-    __m128 r0 = _mm_loadu_ps(p0), r1 = _mm_loadu_ps(p1), r2 = _mm_loadu_ps(p2),
-           r3 = _mm_loadu_ps(p3);
-    __m128 d0 = _mm_loadu_ps(p0 + 4), d1 = _mm_loadu_ps(p1 + 4), d2 = _mm_loadu_ps(p2 + 4),
-           d3 = _mm_loadu_ps(p3 + 4);
-    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-    _MM_TRANSPOSE4_PS(d0, d1, d2, d3);
-    return {{{r0}, {r1}, {r2}, {r3}}, {{d0}, {d1}, {d2}, {d3}}};
+    namespace simd = ::dualquat::detail::simd;
+    const auto row = [&](std::size_t l, std::size_t half) {
+        return simd::reg_load<Reg4>(
+            static_cast<const unsigned char*>(static_cast<const void*>(&pose_of(l).real.w)) +
+            16 * half);
+    };
+    const auto transpose = [](Reg4 r0, Reg4 r1, Reg4 r2, Reg4 r3) {
+        const Reg4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
+        const Reg4 t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
+        const Reg4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
+        const Reg4 t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
+        return Quaternion<Lanes4>{{{__builtin_shufflevector(t0, t2, 0, 1, 4, 5)}},
+                                  {{__builtin_shufflevector(t0, t2, 2, 3, 6, 7)}},
+                                  {{__builtin_shufflevector(t1, t3, 0, 1, 4, 5)}},
+                                  {{__builtin_shufflevector(t1, t3, 2, 3, 6, 7)}}};
+    };
+    return {transpose(row(0, 0), row(1, 0), row(2, 0), row(3, 0)),
+            transpose(row(0, 1), row(1, 1), row(2, 1), row(3, 1))};
 }
 
 [[nodiscard]] DUALQUAT_INLINE Vector3<Lanes4> load3x4(const Vec3Stream<float>& s,
@@ -510,21 +474,16 @@ template <class PoseOf>
     const float* b = element(s.data, s.stride, i + 1);
     const float* c = element(s.data, s.stride, i + 2);
     const float* d = element(s.data, s.stride, i + 3);
-    return {{_mm_setr_ps(a[0], b[0], c[0], d[0])},
-            {_mm_setr_ps(a[1], b[1], c[1], d[1])},
-            {_mm_setr_ps(a[2], b[2], c[2], d[2])}};
+    return {lanes4(a[0], b[0], c[0], d[0]), lanes4(a[1], b[1], c[1], d[1]),
+            lanes4(a[2], b[2], c[2], d[2])};
 }
 DUALQUAT_INLINE void store3x4(const Vec3Out<float>& s, std::size_t i,
                               const Vector3<Lanes4>& x) noexcept {
-    alignas(16) float c[3][4];
-    _mm_store_ps(c[0], x.x.v);
-    _mm_store_ps(c[1], x.y.v);
-    _mm_store_ps(c[2], x.z.v);
     for (std::size_t l = 0; l < 4; ++l) {
         float* o = element(s.data, s.stride, i + l);
-        o[0] = c[0][l];
-        o[1] = c[1][l];
-        o[2] = c[2][l];
+        o[0] = x.x.p[0][l];
+        o[1] = x.y.p[0][l];
+        o[2] = x.z.p[0][l];
     }
 }
 
@@ -540,7 +499,7 @@ DUALQUAT_INLINE void skin_dq_lanes(const DualQuaternion<float>* palette,
     Lanes4 w[K];
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
-        w[j] = {_mm_setr_ps(v[0].w[j], v[1].w[j], v[2].w[j], v[3].w[j])};
+        w[j] = lanes4(v[0].w[j], v[1].w[j], v[2].w[j], v[3].w[j]);
     }
     const auto bone = [&](std::size_t j) {
         return gather4(
@@ -548,8 +507,8 @@ DUALQUAT_INLINE void skin_dq_lanes(const DualQuaternion<float>* palette,
     };
     const DualQuaternion<Lanes4> zp = gather4(
         [&](std::size_t l) -> const DualQuaternion<float>& { return palette[v[l].pivot_bone]; });
-    const Lanes4 pivot_w{_mm_setr_ps(v[0].pivot_w, v[1].pivot_w, v[2].pivot_w, v[3].pivot_w)};
-    const Lanes4 total{_mm_setr_ps(v[0].total, v[1].total, v[2].total, v[3].total)};
+    const Lanes4 pivot_w = lanes4(v[0].pivot_w, v[1].pivot_w, v[2].pivot_w, v[3].pivot_w);
+    const Lanes4 total = lanes4(v[0].total, v[1].total, v[2].total, v[3].total);
     const DualQuaternion<Lanes4> c = dq_pose<K>(bone, w, zp, pivot_w, total);
     store3x4(out.positions, i, dq_point(c, load3x4(in.positions, i)));
     if (has.normals) {
@@ -611,7 +570,8 @@ void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* sca
             // rotates; unit again.
             const Vector3<T> t = apply3(s, load3(in.tangents, i));
             const T len2 = dot(t, t);
-            const Vector3<T> tu = len2 > T(0) ? (T(1) / std::sqrt(len2)) * t : t;
+            const Vector3<T> tu =
+                len2 > T(0) ? (T(1) / ::dualquat::detail::math::sqrt(len2)) * t : t;
             store3(out.tangents, i, dq_rotate(c.real, tu));
         }
     }
@@ -634,7 +594,10 @@ void skin_lbs_loop(const M* palette, const Influences<I, T> inf, const SkinInput
     }
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief Dual-quaternion skinning (Kavan et al. 2008, DLB per vertex): for each vertex,
 /// @f[ b = \sum_{j<k} w_j\,s_j\,\zeta_{b_j},\quad s_j = \operatorname{sign}(r_{b_j}\cdot r_{b_p}),
@@ -679,6 +642,7 @@ void skin_dq(const DualQuaternion<T>* palette, const Influences<I, T>& influence
 /// is skin_dq() to rounding (S is I only to rounding: W (1 / W)); a vertex on one bone gets
 /// Q_j (S_j x) without any blend rounding.
 /// @param rigid the Q_j, unit; @param scale_shear the S_j (column-major 3x3), det > 0.
+/// @param influences, in, out, bones, n as for skin_dq().
 /// @pre as skin_dq(); the blended S has det > 0 (true when every S_j is symmetric positive
 /// definite, as decompose_bone() makes them: a positive combination of such matrices is one).
 template <class T, class I>
@@ -727,13 +691,17 @@ void skin_lbs(const std::array<T, 16>* palette, const Influences<I, T>& influenc
     });
 }
 
+}  // namespace DUALQUAT_ABI
+
 /// A bone matrix split for skin_dq_scaled(): M = Q S (S first), Q rigid, S symmetric positive
 /// definite (the polar decomposition of M's 3x3 block).
 template <class T>
 struct BoneDecomposition {
-    DualQuaternion<T> rigid;
-    Matrix3x3<T> scale_shear;
+    DualQuaternion<T> rigid;   ///< Q: the rotation and translation
+    Matrix3x3<T> scale_shear;  ///< S: symmetric positive definite, column-major
 };
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The polar split M = Q S of a column-major 4x4 bone (skin) matrix: Q = from_matrix(M)
 /// (the nearest rotation R of the block A, and M's translation), S = R^T A (docs/math.md §9).
@@ -742,11 +710,11 @@ template <class T>
 [[nodiscard]] std::optional<BoneDecomposition<T>> try_decompose_bone(const std::array<T, 16>& m) {
     const T det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) +
                   m[8] * (m[1] * m[6] - m[2] * m[5]);
-    if (!(det > T(0)) || !std::isfinite(det)) {
+    if (!(det > T(0)) || !::dualquat::detail::math::isfinite(det)) {
         return std::nullopt;
     }
     for (std::size_t e = 0; e < 16; ++e) {
-        if (!std::isfinite(m[e])) {
+        if (!::dualquat::detail::math::isfinite(m[e])) {
             return std::nullopt;
         }
     }
@@ -794,7 +762,7 @@ template <class I, class T>
                     ": bone index " + std::to_string(idx) + " outside the palette of " +
                     std::to_string(bones) + " bones; pass the whole palette or remap the indices");
             }
-            if (!(w >= T(0) && w <= std::numeric_limits<T>::max())) {
+            if (!(w >= T(0) && w <= ::dualquat::detail::math::max_value<T>)) {
                 return Expected<bool>::failure(
                     "influences: vertex " + std::to_string(i) + ", influence " + std::to_string(j) +
                     ": weight " + std::to_string(w) +
@@ -810,6 +778,7 @@ template <class I, class T>
     return Expected<bool>::success(true);
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat::batch
 
 #endif  // DUALQUAT_SKINNING_HPP

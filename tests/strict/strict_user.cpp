@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <dualquat/batch.hpp>
+#include <dualquat/blend.hpp>
+#include <dualquat/skinning.hpp>
 #include <dualquat/dualquat.hpp>
 #include <dualquat/io.hpp>
 
@@ -69,6 +71,10 @@ int use_everything() {
               : 0;
     const std::array<T, 16> m = dq::to_matrix(b);
     ok += dq::is_unit(dq::from_matrix(m.data())) ? 1 : 0;
+    const dq::DualQuaternion<T> poses[3] = {a, b, c};
+    const T weights[3] = {T(0.2), T(0.5), T(0.3)};
+    ok += dq::is_unit(dq::blend(poses, weights, 3)) ? 1 : 0;
+    ok += dq::mean(poses, weights, 3).converged ? 1 : 0;
     std::ostringstream os;
     os << a << r << p << n << aa << dq::to_screw(a);
     ok += os.str().empty() ? 0 : 1;
