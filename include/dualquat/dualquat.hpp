@@ -11,6 +11,7 @@
 #include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
 #include <dualquat/screw.hpp>
+#include <dualquat/trajectory.hpp>
 #include <dualquat/vector3.hpp>
 #include <dualquat/version.hpp>
 

@@ -1,0 +1,491 @@
+#ifndef DUALQUAT_TRAJECTORY_HPP
+#define DUALQUAT_TRAJECTORY_HPP
+
+/// @file
+/// @brief Trajectories: twists, the closed-form time derivatives of the four interpolators,
+/// keyframe tracks and the cumulative cubic B-spline on dual quaternions (docs/math.md §8).
+///
+/// A motion zeta(t) (body to world, x' = R x + p) has the derivative zeta'(t). Its twist:
+/// - body frame: @f$ \zeta^*\dot\zeta = \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) @f$, with
+///   omega_b the angular velocity and v_b the velocity of the body origin, both in body
+///   coordinates;
+/// - world frame: omega = R omega_b and v = R v_b = dp/dt (the velocity of the body origin in world
+///   coordinates, not the spatial twist's velocity of the world origin).
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <dualquat/config.hpp>
+#include <dualquat/conversions.hpp>
+#include <dualquat/dual_quaternion.hpp>
+#include <dualquat/expected.hpp>
+#include <dualquat/interpolation.hpp>
+#include <dualquat/power.hpp>
+#include <dualquat/quaternion.hpp>
+#include <dualquat/vector3.hpp>
+
+namespace dualquat {
+
+// ------------------------------------------------------------------------------------ twists
+
+/// @brief The velocity of a rigid motion: angular velocity and the linear velocity of the body
+/// origin, both in one frame (world or body; the function that made it says which).
+template <class T>
+struct Twist {
+    Vector3<T> angular;
+    Vector3<T> linear;
+};
+using Twistf = Twist<float>;
+using Twistd = Twist<double>;
+
+/// @brief A pose and its derivative with respect to the curve parameter (time for tracks and
+/// splines, t for the two-pose interpolators).
+template <class T>
+struct PoseVelocity {
+    DualQuaternion<T> pose;
+    DualQuaternion<T> derivative;
+};
+
+/// @brief A pose with its first and second derivatives.
+template <class T>
+struct PoseAcceleration {
+    DualQuaternion<T> pose;
+    DualQuaternion<T> first;
+    DualQuaternion<T> second;
+};
+
+/// @brief The body-frame twist of a motion at a pose, docs/math.md §8.1:
+/// @f[ \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) = \zeta^*\dot\zeta @f]
+/// (its scalar parts are d/dt of |r|^2 / 2 and of r.d, zero on the unit manifold).
+/// @pre unit_pose unit, derivative tangent to the unit manifold there.
+template <class T>
+[[nodiscard]] constexpr Twist<T> body_twist(const DualQuaternion<T>& unit_pose,
+                                            const DualQuaternion<T>& derivative) noexcept {
+    const DualQuaternion<T> xi = conjugate(unit_pose) * derivative;
+    return {T(2) * vector_part(xi.real), T(2) * vector_part(xi.dual)};
+}
+template <class T>
+[[nodiscard]] constexpr Twist<T> body_twist(const PoseVelocity<T>& m) noexcept {
+    return body_twist(m.pose, m.derivative);
+}
+
+/// @brief A twist in body coordinates expressed in world coordinates: (R omega_b, R v_b).
+template <class T>
+[[nodiscard]] constexpr Twist<T> to_world(const DualQuaternion<T>& unit_pose,
+                                          const Twist<T>& body) noexcept {
+    return {rotate(unit_pose.real, body.angular), rotate(unit_pose.real, body.linear)};
+}
+/// @brief A twist in world coordinates expressed in body coordinates: (R^T omega, R^T v).
+template <class T>
+[[nodiscard]] constexpr Twist<T> to_body(const DualQuaternion<T>& unit_pose,
+                                         const Twist<T>& world) noexcept {
+    const Quaternion<T> ri = conjugate(unit_pose.real);
+    return {rotate(ri, world.angular), rotate(ri, world.linear)};
+}
+
+/// @brief The world-frame twist: the angular velocity and dp/dt, the velocity of the body origin.
+/// @f[ \vec\omega = R\,\vec\omega_b,\qquad \vec v = R\,\vec v_b = \dot{\vec p} @f]
+/// @pre as body_twist().
+template <class T>
+[[nodiscard]] constexpr Twist<T> world_twist(const DualQuaternion<T>& unit_pose,
+                                             const DualQuaternion<T>& derivative) noexcept {
+    return to_world(unit_pose, body_twist(unit_pose, derivative));
+}
+template <class T>
+[[nodiscard]] constexpr Twist<T> world_twist(const PoseVelocity<T>& m) noexcept {
+    return world_twist(m.pose, m.derivative);
+}
+
+/// @brief The derivative of the pose that moves with a body twist:
+/// @f$ \dot\zeta = \zeta\,\tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) @f$.
+template <class T>
+[[nodiscard]] constexpr DualQuaternion<T> derivative_from_body_twist(
+    const DualQuaternion<T>& unit_pose, const Twist<T>& body) noexcept {
+    const Vector3<T> w = T(0.5) * body.angular;
+    const Vector3<T> v = T(0.5) * body.linear;
+    return unit_pose * DualQuaternion<T>{{T(0), w.x, w.y, w.z}, {T(0), v.x, v.y, v.z}};
+}
+
+// ------------------------------------------------------- derivatives of the interpolators
+
+namespace detail {
+
+template <class T>
+[[nodiscard]] constexpr Quaternion<T> pure(const Vector3<T>& v) noexcept {
+    return {T(0), v.x, v.y, v.z};
+}
+
+/// A number for a message: shortest form that shows the value ("nan", "inf", "0.5", "1e-09").
+template <class T>
+[[nodiscard]] std::string format_number(T x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(x));
+    return buf;
+}
+
+/// q (a + eps b) for a dual number a + eps b (it commutes with every dual quaternion).
+template <class T>
+[[nodiscard]] constexpr DualQuaternion<T> times_dual_number(const DualQuaternion<T>& q, T a,
+                                                            T b) noexcept {
+    return {a * q.real, a * q.dual + b * q.real};
+}
+
+/// d/dt (r + eps 1/2 p r) = r' + eps 1/2 (p' r + p r').
+template <class T>
+[[nodiscard]] constexpr DualQuaternion<T> rotation_translation_derivative(
+    const Quaternion<T>& r, const Quaternion<T>& r_dot, const Vector3<T>& p,
+    const Vector3<T>& p_dot) noexcept {
+    return {r_dot, T(0.5) * (pure(p_dot) * r + pure(p) * r_dot)};
+}
+
+/// X = A* B' (B' = +-B by the shortest-path rule), renormalized: its defect is about the sum of
+/// the inputs', which may exceed what log() accepts.
+template <class T>
+[[nodiscard]] DualQuaternion<T> relative_motion(const DualQuaternion<T>& a,
+                                                const DualQuaternion<T>& b) {
+    const T sg = shortest_path_sign(dot(a.real, b.real));
+    return normalize(conjugate(a) * (sg * b));
+}
+
+}  // namespace detail
+
+/// @brief ScLERP and its derivative in t, docs/math.md §8.2:
+/// @f[ \zeta(t) = A X^t,\quad X = A^* B',\qquad \dot\zeta = \zeta\,\log X @f]
+/// The body twist 2 log X (ScLERP's screw, (theta l, d l + theta m)) does not depend on t.
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> sclerp_velocity(const DualQuaternion<T>& a,
+                                              const DualQuaternion<T>& b, scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp_velocity: inputs must be unit");
+    const DualQuaternion<T> l = log(detail::relative_motion(a, b));
+    const DualQuaternion<T> z = sclerp(a, b, t);
+    return {z, z * l};
+}
+
+/// @brief SEP and its derivative in t, docs/math.md §8.2:
+/// @f[ r(t) = r_A Y^t,\ Y = r_A^* r_B',\quad \dot r = r\,\log Y,\qquad \dot{\vec p} = \vec p_B - \vec p_A,\qquad \dot\zeta = \dot r + \varepsilon\tfrac12(\dot{\vec p}\,r + \vec p\,\dot r) @f]
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> seplerp_velocity(const DualQuaternion<T>& a,
+                                               const DualQuaternion<T>& b, scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp_velocity: inputs must be unit");
+    const T sg = detail::shortest_path_sign(dot(a.real, b.real));
+    const Quaternion<T> y = normalize(conjugate(a.real) * (sg * b.real));
+    const Quaternion<T> log_y = log(from_rotation(y)).real;  // (0, phi n)
+    const DualQuaternion<T> z = seplerp(a, b, t);
+    const Quaternion<T> r_dot = z.real * log_y;
+    return {z, detail::rotation_translation_derivative(z.real, r_dot, translation(z),
+                                                       translation(b) - translation(a))};
+}
+
+/// @brief KenLERP and its derivative in t, docs/math.md §8.2: the rotation of SEP, and
+/// @f[ \dot{\vec p} = (1 - \beta)(\vec p_B - \vec p_A) + \beta\,R(t)\,\vec v_X,\qquad 2\log X = \vec\omega_X + \varepsilon\,\vec v_X @f]
+/// (R(t) v_X is the velocity of ScLERP's body origin; the rotations of the two are equal).
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> kenlerp_velocity(const DualQuaternion<T>& a,
+                                               const DualQuaternion<T>& b, scalar_t<T> t,
+                                               scalar_t<T> beta) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp_velocity: inputs must be unit");
+    const T bt = beta;
+    const DualQuaternion<T> l = log(detail::relative_motion(a, b));
+    const DualQuaternion<T> z = kenlerp(a, b, t, bt);
+    const Quaternion<T> r_dot = z.real * l.real;
+    const Vector3<T> screw_velocity = rotate(z.real, T(2) * vector_part(l.dual));
+    const Vector3<T> p_dot = (T(1) - bt) * (translation(b) - translation(a)) + bt * screw_velocity;
+    return {z, detail::rotation_translation_derivative(z.real, r_dot, translation(z), p_dot)};
+}
+
+/// @brief DLB and its derivative in t, docs/math.md §8.2: with m = (1 - t) A + t B', its dual
+/// norm n = ||m|| and zeta = m / n,
+/// @f[ \dot\zeta = (\dot m - \zeta\,\dot n)\,n^{-1},\quad \dot m = B' - A,\quad \dot n = \frac{r_m\cdot\dot r_m}{|r_m|} + \varepsilon\Big(\frac{\dot r_m\cdot d_m + r_m\cdot\dot d_m}{|r_m|} - \frac{(r_m\cdot d_m)(r_m\cdot\dot r_m)}{|r_m|^3}\Big) @f]
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> dlb_velocity(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
+                                           scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb_velocity: inputs must be unit");
+    const T tt = t;
+    const DualQuaternion<T> bs = detail::shortest_path_sign(dot(a.real, b.real)) * b;
+    const DualQuaternion<T> m = (T(1) - tt) * a + tt * bs;
+    const DualQuaternion<T> m_dot = bs - a;
+    const DualQuaternion<T> z = dlb(a, b, tt);
+    // n = n0 + eps n1 and its derivative, as dual numbers.
+    const T n0 = norm(m.real);
+    const T inv = T(1) / n0;
+    const T n1 = dot(m.real, m.dual) * inv;
+    const T n0_dot = dot(m.real, m_dot.real) * inv;
+    const T n1_dot = (dot(m_dot.real, m.dual) + dot(m.real, m_dot.dual)) * inv - n1 * n0_dot * inv;
+    // n^-1 = 1 / n0 - eps n1 / n0^2.
+    return {z, detail::times_dual_number(m_dot - detail::times_dual_number(z, n0_dot, n1_dot), inv,
+                                         -n1 * inv * inv)};
+}
+
+// ------------------------------------------------------------------------- keyframe tracks
+
+/// @brief The interpolator between two keys of a Track.
+///
+/// `seplerp` (rotation by SLERP, translation linear, per channel) is what most animation
+/// engines and file formats do (glTF, FBX and Assimp channels, game engines' animation curves):
+/// use it to reproduce their playback. `sclerp` moves along the screw between keys (constant
+/// twist per segment, bi-invariant), `dlb` is the cheap screw-like blend (no transcendental
+/// function; not of constant speed), `kenlerp` blends SEP and ScLERP by TrackOptions::beta.
+enum class Interpolator { seplerp, dlb, sclerp, kenlerp };
+
+/// @brief What a Track does at times before its first key and after its last.
+/// - `clamp`: holds the end key (velocity zero);
+/// - `loop`: repeats with the period t_last - t_first (the last key should equal the first
+///   for a seamless loop; no segment is added from the last key back to the first);
+/// - `extrapolate`: continues the end segment's interpolator past its keys (DLB saturates
+///   there, docs/math.md 5.2: prefer another interpolator to extrapolate).
+enum class TrackEnds { clamp, loop, extrapolate };
+
+template <class T>
+struct TrackOptions {
+    Interpolator interpolator = Interpolator::seplerp;
+    TrackEnds ends = TrackEnds::clamp;
+    T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
+};
+
+/// @brief Keyframes: strictly increasing times (any spacing) and unit poses, validated once.
+///
+/// Made by Track::try_make() only, which checks the data in every build (release too) and says
+/// which element is wrong; a Track therefore always holds valid data and sampling has no
+/// precondition. The poses are stored with their signs aligned (r_i . r_{i+1} >= 0), so the
+/// sampled dual quaternions are continuous across keys (the transforms are those given).
+template <class T>
+class Track {
+public:
+    /// @brief A validated track, or the message that says what is wrong: no keys, as many times
+    /// as poses, finite times, strictly increasing (sorted, no repeated time), finite and unit
+    /// poses (within Tolerance<T>::unit(); normalize() data that drifted), finite beta.
+    [[nodiscard]] static Expected<Track> try_make(std::vector<T> times,
+                                                  std::vector<DualQuaternion<T>> poses,
+                                                  TrackOptions<T> options = {}) {
+        using E = Expected<Track>;
+        if (times.size() != poses.size()) {
+            return E::failure("Track: " + std::to_string(times.size()) + " times but " +
+                              std::to_string(poses.size()) +
+                              " poses; give exactly one time per pose");
+        }
+        if (times.empty()) {
+            return E::failure("Track: no keys; a track needs at least one (time, pose) key");
+        }
+        if (!std::isfinite(options.beta)) {
+            return E::failure("Track: options.beta is " + detail::format_number(options.beta) +
+                              "; the KenLERP blend must be finite");
+        }
+        for (std::size_t i = 0; i < times.size(); ++i) {
+            const std::string at = "[" + std::to_string(i) + "]";
+            if (!std::isfinite(times[i])) {
+                return E::failure("Track: times" + at + " is " + detail::format_number(times[i]) +
+                                  "; key times must be finite");
+            }
+            if (i > 0 && !(times[i] > times[i - 1])) {
+                return E::failure(
+                    "Track: times" + at + " = " + detail::format_number(times[i]) +
+                    (times[i] == times[i - 1] ? " repeats times[" : " is before times[") +
+                    std::to_string(i - 1) + "] = " + detail::format_number(times[i - 1]) +
+                    "; key times must be strictly increasing (" +
+                    (times[i] == times[i - 1] ? "remove the repeated key"
+                                              : "sort the keys by time") +
+                    ")");
+            }
+            const DualQuaternion<T>& z = poses[i];
+            if (!detail::is_finite(z.real) || !detail::is_finite(z.dual)) {
+                return E::failure("Track: poses" + at +
+                                  " has a NaN or infinite component; poses must be finite");
+            }
+            if (!is_unit(z)) {
+                return E::failure("Track: poses" + at +
+                                  " is not a unit dual quaternion (|r|^2 - 1 = " +
+                                  detail::format_number(dot(z.real, z.real) - T(1)) +
+                                  ", r.d = " + detail::format_number(dot(z.real, z.dual)) +
+                                  "); normalize() it, or check that it is a rigid transform");
+            }
+            if (i > 0 && dot(poses[i - 1].real, z.real) < T(0)) {
+                poses[i] = -z;  // the same transform
+            }
+        }
+        return E::success(Track(std::move(times), std::move(poses), options));
+    }
+
+    [[nodiscard]] const std::vector<T>& times() const noexcept { return times_; }
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept { return poses_; }
+    [[nodiscard]] const TrackOptions<T>& options() const noexcept { return options_; }
+    [[nodiscard]] std::size_t size() const noexcept { return times_.size(); }
+
+private:
+    Track(std::vector<T> times, std::vector<DualQuaternion<T>> poses, TrackOptions<T> options)
+        : times_(std::move(times)), poses_(std::move(poses)), options_(options) {}
+    std::vector<T> times_;
+    std::vector<DualQuaternion<T>> poses_;
+    TrackOptions<T> options_;
+};
+
+namespace detail {
+
+/// Where a time falls: segment i (keys i, i + 1), its parameter u and 1 / (t_{i+1} - t_i);
+/// `hold` when a clamped end holds key i (velocity zero; t strictly outside the keys).
+template <class T>
+struct TrackSpot {
+    std::size_t i;
+    T u, inv_dt;
+    bool hold;
+};
+
+/// The segment of t (largest i <= n - 2 with times[i] <= t, 0 before the first key) by binary
+/// search: O(log n). NaN t gives some valid segment (and a NaN u).
+template <class T>
+[[nodiscard]] std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
+    const std::size_t last = times.size() - 2;
+    const auto it =
+        std::upper_bound(times.begin() + 1, times.begin() + std::ptrdiff_t(last) + 1, t);
+    return std::size_t(it - times.begin()) - 1;
+}
+
+/// find_segment() starting from a hint (the previous sample's segment): galloping forward, so
+/// sorted times cost O(1) amortized (O(log gap) each); times before the hint search from 0.
+template <class T>
+[[nodiscard]] std::size_t find_segment(const std::vector<T>& times, T t,
+                                       std::size_t hint) noexcept {
+    const std::size_t last = times.size() - 2;
+    if (!(t >= times[hint])) {
+        return find_segment(times, t);
+    }
+    std::size_t lo = hint;  // times[lo] <= t
+    std::size_t step = 1;
+    while (lo + step <= last && times[lo + step] <= t) {
+        lo += step;
+        step *= 2;
+    }
+    const std::size_t hi = std::min(lo + step, last + 1);  // candidates lo .. hi - 1
+    const auto first = times.begin() + std::ptrdiff_t(lo) + 1;
+    const auto it = std::upper_bound(first, times.begin() + std::ptrdiff_t(hi), t);
+    return std::size_t(it - times.begin()) - 1;
+}
+
+template <class T>
+[[nodiscard]] TrackSpot<T> locate(const Track<T>& track, T t, std::size_t hint, bool hinted) {
+    const std::vector<T>& times = track.times();
+    const std::size_t n = times.size();
+    if (n == 1) {
+        return {0, T(0), T(0), true};
+    }
+    const T t0 = times.front();
+    const T t1 = times.back();
+    switch (track.options().ends) {
+        case TrackEnds::clamp:
+            if (t < t0) return {0, T(0), T(0), true};
+            if (t > t1) return {n - 1, T(0), T(0), true};
+            break;
+        case TrackEnds::loop:
+            if (t < t0 || t >= t1) {
+                const T period = t1 - t0;
+                T k = std::fmod(t - t0, period);
+                if (k < T(0)) k += period;
+                t = t0 + k;
+                if (!(t < t1)) t = t0;  // k + period rounded up to the period
+            }
+            break;
+        case TrackEnds::extrapolate:
+            break;
+    }
+    const std::size_t i =
+        hinted ? find_segment(times, t, std::min(hint, n - 2)) : find_segment(times, t);
+    const T dt = times[i + 1] - times[i];
+    return {i, (t - times[i]) / dt, T(1) / dt, false};
+}
+
+template <class T>
+[[nodiscard]] DualQuaternion<T> track_value(const Track<T>& track, const TrackSpot<T>& s) {
+    const DualQuaternion<T>& a = track.poses()[s.i];
+    if (s.hold) return a;
+    const DualQuaternion<T>& b = track.poses()[s.i + 1];
+    switch (track.options().interpolator) {
+        case Interpolator::seplerp:
+            return seplerp(a, b, s.u);
+        case Interpolator::dlb:
+            return dlb(a, b, s.u);
+        case Interpolator::sclerp:
+            return sclerp(a, b, s.u);
+        case Interpolator::kenlerp:
+            return kenlerp(a, b, s.u, track.options().beta);
+    }
+    return a;
+}
+
+template <class T>
+[[nodiscard]] PoseVelocity<T> track_velocity(const Track<T>& track, const TrackSpot<T>& s) {
+    const DualQuaternion<T>& a = track.poses()[s.i];
+    if (s.hold) return {a, DualQuaternion<T>{}};
+    const DualQuaternion<T>& b = track.poses()[s.i + 1];
+    PoseVelocity<T> m{};
+    switch (track.options().interpolator) {
+        case Interpolator::seplerp:
+            m = seplerp_velocity(a, b, s.u);
+            break;
+        case Interpolator::dlb:
+            m = dlb_velocity(a, b, s.u);
+            break;
+        case Interpolator::sclerp:
+            m = sclerp_velocity(a, b, s.u);
+            break;
+        case Interpolator::kenlerp:
+            m = kenlerp_velocity(a, b, s.u, track.options().beta);
+            break;
+    }
+    m.derivative = s.inv_dt * m.derivative;  // d/dt = (d/du) / (t_{i+1} - t_i)
+    return m;
+}
+
+}  // namespace detail
+
+/// @brief The track's pose at time t: the key interval [t_i, t_{i+1}) by binary search
+/// (O(log n); the last interval is closed), then the track's interpolator at
+/// u = (t - t_i) / (t_{i+1} - t_i); the ends by TrackOptions::ends.
+/// @note NaN t gives a NaN pose (clamp and loop too); never undefined behaviour.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const Track<T>& track, scalar_t<T> t) {
+    return detail::track_value(track, detail::locate(track, T(t), 0, false));
+}
+
+/// @brief The pose at time t and its time derivative (d zeta / dt; body_twist() and
+/// world_twist() turn it into velocities). Clamped ends have zero velocity. At a key the
+/// velocity is the one of the segment that starts there (tracks are C^0 at keys, not C^1).
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const Track<T>& track, scalar_t<T> t) {
+    return detail::track_velocity(track, detail::locate(track, T(t), 0, false));
+}
+
+/// @brief sample() at n times into out[0..n). Any order; for sorted (non-decreasing) times the
+/// lookup costs O(1) amortized (the search starts from the previous sample's key interval).
+/// @pre times and out point to n elements (out may not alias times).
+template <class T>
+void sample(const Track<T>& track, const T* times, DualQuaternion<T>* out, std::size_t n) {
+    std::size_t hint = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+        hint = s.hold ? hint : s.i;
+        out[k] = detail::track_value(track, s);
+    }
+}
+
+/// @brief sample_velocity() at n times into out[0..n), with the lookup of the batch sample().
+template <class T>
+void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out, std::size_t n) {
+    std::size_t hint = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+        hint = s.hold ? hint : s.i;
+        out[k] = detail::track_velocity(track, s);
+    }
+}
+
+}  // namespace dualquat
+
+#endif  // DUALQUAT_TRAJECTORY_HPP
