@@ -534,3 +534,230 @@ TEST_SUITE("trajectory") {
         }
     }
 }
+
+namespace {
+
+template <class T>
+dq::CubicBSpline<T> make_spline(T t0, T dt, std::vector<DQ<T>> controls, dq::SplineForm form) {
+    auto e = dq::CubicBSpline<T>::try_make(t0, dt, std::move(controls), form);
+    REQUIRE_MESSAGE(e.has_value(), e.error());
+    return std::move(e).value();
+}
+
+constexpr std::array<dq::SplineForm, 2> kForms = {dq::SplineForm::coupled, dq::SplineForm::split};
+
+real scale_of(const std::vector<DQ<float>>& c) {
+    real s = 1;
+    for (const auto& z : c) s = std::max(s, translation_norm(z));
+    return s;
+}
+real scale_of(const std::vector<DQ<double>>& c) {
+    real s = 1;
+    for (const auto& z : c) s = std::max(s, translation_norm(z));
+    return s;
+}
+
+/// Control poses with hard steps: random, tiny, zero (pure translation), near pi, with
+/// alternating signs.
+template <class T>
+std::vector<DQ<T>> hard_controls(Rng& rng, std::size_t n, double max_translation = 10) {
+    const std::array<double, 7> angles = {1.3,  1e-12, 0.0, 3.141592653589793 - 1e-2,
+                                          1e-6, 0.4,   2.5};
+    std::vector<DQ<T>> c{random_pose<T>(rng, max_translation)};
+    for (std::size_t k = 1; k < n; ++k) {
+        c.push_back(
+            pose_with_relative_angle<T>(rng, c.back(), angles[k % angles.size()], max_translation));
+    }
+    return c;
+}
+
+}  // namespace
+
+TEST_SUITE("trajectory") {
+    TEST_CASE_TEMPLATE("the cumulative B-spline matches the 80-digit reference, both forms", T,
+                       float, double) {
+        std::size_t n = 0;
+        real& wv = worst_error<T>("trajectory: B-spline value vs reference");
+        real& w1 = worst_error<T>("trajectory: B-spline first derivative vs reference");
+        real& w2 = worst_error<T>("trajectory: B-spline second derivative vs reference");
+        for (const TrajCase& c : traj_cases()) {
+            if (c.prec != prec_name<T>() || c.op.rfind("bspline_", 0) != 0) continue;
+            CAPTURE(c.lineno);
+            CAPTURE(c.op);
+            CAPTURE(c.cat);
+            const T t0 = reference::parse_exact<T>(c.in[0]);
+            const T dt = reference::parse_exact<T>(c.in[1]);
+            const std::size_t m = std::size_t(std::stoi(c.in[2]));
+            REQUIRE(c.in.size() == 4 + 8 * m);
+            REQUIRE(c.out.size() == 24);
+            std::vector<DQ<T>> controls;
+            for (std::size_t k = 0; k < m; ++k) controls.push_back(dq_at<T>(c.in, 3 + 8 * k));
+            const T t = reference::parse_exact<T>(c.in[3 + 8 * m]);
+            const dq::SplineForm form =
+                c.op == "bspline_split" ? dq::SplineForm::split : dq::SplineForm::coupled;
+            const dq::CubicBSpline<T> s = make_spline(t0, dt, controls, form);
+            const dq::PoseAcceleration<T> r = dq::sample_acceleration(s, t);
+            const real sg = sign_of(eight(r.pose), eight(c.out, 0));
+            const real scale = scale_of(controls);
+            const Eight e1 = eight(c.out, 8);
+            const Eight e2 = eight(c.out, 16);
+            const real ev = diff(eight(r.pose), eight(c.out, 0), sg, scale);
+            const real ed1 = diff(eight(r.first), e1, sg, std::max(scale, max_abs(e1)));
+            const real ed2 = diff(eight(r.second), e2, sg, std::max(scale, max_abs(e2)));
+            wv = worst(wv, ev);
+            w1 = worst(w1, ed1);
+            w2 = worst(w2, ed2);
+            CHECK(ev <= trajectory_value_tol<T>());
+            CHECK(ed1 <= trajectory_derivative_tol<T>());
+            CHECK(ed2 <= trajectory_derivative_tol<T>());
+            // The other entry points agree with sample_acceleration.
+            CHECK(dq::sample(s, t) == approx_dq(r.pose, T(0)));
+            CHECK(dq::sample_velocity(s, t).derivative == approx_dq(r.first, T(0)));
+            ++n;
+        }
+        CHECK(n >= 60);
+    }
+
+    TEST_CASE_TEMPLATE("the B-spline is C2 at every knot, both forms", T, float, double) {
+        Rng rng{31};
+        // double: the 1e-10; float: the chained tolerance.
+        const T tol = is_float_v<T> ? chained_tol<T>() : T(1e-10);
+        for (dq::SplineForm form : kForms) {
+            CAPTURE(int(form));
+            for (int rep = 0; rep < 10; ++rep) {
+                const std::vector<DQ<T>> c = hard_controls<T>(rng, 12);
+                const dq::CubicBSpline<T> s = make_spline(T(0.5), T(0.25), c, form);
+                const real scale = scale_of(c);
+                for (std::size_t i = 0; i + 1 < s.segments(); ++i) {
+                    CAPTURE(i);
+                    const dq::PoseAcceleration<T> l = dq::sample_segment(s, i, T(1));
+                    const dq::PoseAcceleration<T> r = dq::sample_segment(s, i + 1, T(0));
+                    CHECK(diff(eight(l.pose), eight(r.pose), 1, scale) <= tol);
+                    CHECK(diff(eight(l.first), eight(r.first), 1,
+                               std::max(scale, max_abs(eight(r.first)))) <= tol);
+                    CHECK(diff(eight(l.second), eight(r.second), 1,
+                               std::max(scale, max_abs(eight(r.second)))) <= tol);
+                }
+            }
+        }
+    }
+
+    TEST_CASE_TEMPLATE("the B-spline is left-invariant, both forms", T, float, double) {
+        Rng rng{32};
+        for (dq::SplineForm form : kForms) {
+            CAPTURE(int(form));
+            for (int rep = 0; rep < 20; ++rep) {
+                CAPTURE(rep);
+                const std::vector<DQ<T>> c = hard_controls<T>(rng, 7);
+                const DQ<T> g = random_pose<T>(rng);
+                std::vector<DQ<T>> gc;
+                for (const DQ<T>& z : c) gc.push_back(dq::normalize(g * z));
+                const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, form);
+                const dq::CubicBSpline<T> gs = make_spline(T(0), T(1), gc, form);
+                const real scale = scale_of(gc) + scale_of(c);
+                for (T t : {T(0.1), T(1.5), T(2.9), T(3.6)}) {
+                    CHECK(dq::sample(gs, t) ==
+                          approx_pose(g * dq::sample(s, t), chained_tol<T>(), scale));
+                }
+            }
+        }
+    }
+
+    TEST_CASE_TEMPLATE("the coupled B-spline is right-invariant, the split one is not", T, float,
+                       double) {
+        Rng rng{33};
+        for (int rep = 0; rep < 20; ++rep) {
+            CAPTURE(rep);
+            std::vector<DQ<T>> c{random_pose<T>(rng)};
+            for (int k = 1; k < 6; ++k)
+                c.push_back(pose_with_relative_angle<T>(rng, c.back(), 1.2));
+            // A change of body origin by 25 units and a rotation.
+            const DQ<T> d = dq::from_rotation_translation(
+                dq::from_axis_angle(dq::Vector3<T>{T(0), T(0.6), T(0.8)}, T(0.9)),
+                dq::Vector3<T>{T(20), T(-12), T(8)});
+            std::vector<DQ<T>> cd;
+            for (const DQ<T>& z : c) cd.push_back(dq::normalize(z * d));
+            const real scale = scale_of(cd) + scale_of(c);
+            for (T t : {T(0.3), T(1.5), T(2.7)}) {
+                CAPTURE(t);
+                const DQ<T> coupled =
+                    dq::sample(make_spline(T(0), T(1), cd, dq::SplineForm::coupled), t);
+                CHECK(coupled ==
+                      approx_pose(
+                          dq::sample(make_spline(T(0), T(1), c, dq::SplineForm::coupled), t) * d,
+                          chained_tol<T>(), scale));
+                const DQ<T> split =
+                    dq::sample(make_spline(T(0), T(1), cd, dq::SplineForm::split), t);
+                // Measurably different: relative to the expected |t| (about 30) alone.
+                CHECK(split !=
+                      approx_pose(
+                          dq::sample(make_spline(T(0), T(1), c, dq::SplineForm::split), t) * d,
+                          T(1e-2)));
+            }
+        }
+    }
+
+    TEST_CASE_TEMPLATE(
+        "B-spline closed forms: same rotation in both forms; equal for pure translations; constant "
+        "for equal controls",
+        T, float, double) {
+        Rng rng{34};
+        const std::vector<DQ<T>> c = hard_controls<T>(rng, 8);
+        const dq::CubicBSpline<T> sc = make_spline(T(0), T(0.5), c, dq::SplineForm::coupled);
+        const dq::CubicBSpline<T> ss = make_spline(T(0), T(0.5), c, dq::SplineForm::split);
+        for (T t : {T(0.05), T(0.8), T(1.7), T(2.45)}) {
+            CAPTURE(t);
+            const DQ<T> a = dq::sample(sc, t);
+            const DQ<T> b = dq::sample(ss, t);
+            CHECK(DQ<T>{a.real, {}} == approx_dq(DQ<T>{b.real, {}}, chained_tol<T>()));
+        }
+        // The same rotation everywhere: the coupled steps are pure translations.
+        std::vector<DQ<T>> tr;
+        const dq::Quaternion<T> r = random_unit_quaternion<T>(rng);
+        for (int k = 0; k < 6; ++k) {
+            tr.push_back(
+                dq::from_rotation_translation(r, dq::Vector3<T>{T(k), T(k * k) / T(4), T(-2 * k)}));
+        }
+        const dq::CubicBSpline<T> tc = make_spline(T(0), T(1), tr, dq::SplineForm::coupled);
+        const dq::CubicBSpline<T> ts = make_spline(T(0), T(1), tr, dq::SplineForm::split);
+        for (T t : {T(0.25), T(1.5), T(2.75)}) {
+            const dq::PoseAcceleration<T> x = dq::sample_acceleration(tc, t);
+            const dq::PoseAcceleration<T> y = dq::sample_acceleration(ts, t);
+            CHECK(x.pose == approx_pose(y.pose, chained_tol<T>(), 20));
+            CHECK(diff(eight(x.first), eight(y.first), 1, 20) <= chained_tol<T>());
+            CHECK(diff(eight(x.second), eight(y.second), 1, 20) <= chained_tol<T>());
+        }
+        // Equal controls: constant, zero derivatives.
+        const std::vector<DQ<T>> same(5, c[3]);
+        for (dq::SplineForm form : kForms) {
+            const dq::PoseAcceleration<T> z =
+                dq::sample_acceleration(make_spline(T(0), T(1), same, form), T(0.6));
+            CHECK(z.pose == approx_pose(c[3], single_op_tol<T>(), translation_norm(c[3])));
+            CHECK(max_abs(eight(z.first)) <= single_op_tol<T>() * scale_of(same));
+            CHECK(max_abs(eight(z.second)) <= single_op_tol<T>() * scale_of(same));
+        }
+    }
+
+    TEST_CASE_TEMPLATE("CubicBSpline::try_make says what is wrong", T, float, double) {
+        Rng rng{35};
+        std::vector<DQ<T>> c = random_keys<T>(rng, 5);
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        auto fails_with = [](const dq::Expected<dq::CubicBSpline<T>>& e, const std::string& part) {
+            CAPTURE(e.error());
+            CHECK(!e.has_value());
+            CHECK(e.error().find(part) != std::string::npos);
+        };
+        CHECK(dq::CubicBSpline<T>::try_make(0, 1, c).has_value());
+        fails_with(dq::CubicBSpline<T>::try_make(0, 1, {c[0], c[1], c[2]}), "3 control poses");
+        fails_with(dq::CubicBSpline<T>::try_make(0, 0, c), "dt is 0");
+        fails_with(dq::CubicBSpline<T>::try_make(0, -1, c), "dt is -1");
+        fails_with(dq::CubicBSpline<T>::try_make(0, nan, c), "dt is nan");
+        fails_with(dq::CubicBSpline<T>::try_make(nan, 1, c), "t0 is nan");
+        std::vector<DQ<T>> bad = c;
+        bad[4].real.x = nan;
+        fails_with(dq::CubicBSpline<T>::try_make(0, 1, bad), "controls[4] has a NaN");
+        bad = c;
+        bad[2] = T(0.9) * bad[2];
+        fails_with(dq::CubicBSpline<T>::try_make(0, 1, bad), "controls[2] is not a unit");
+    }
+}

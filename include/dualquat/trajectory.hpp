@@ -486,6 +486,244 @@ void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out
     }
 }
 
+// ------------------------------------------------------------- cumulative cubic B-spline
+
+/// @brief How a B-spline treats rotation and translation.
+/// - `coupled`: on dual quaternions, the screw-coupled form (Kim, Kim & Shin 1995 on SE(3)):
+///   left- and right-invariant;
+/// - `split`: translation as a cubic B-spline in R^3, rotation as the cumulative B-spline on
+///   S^3 (Basalt's and Sophus' R^3 x SO(3)): left-invariant only (it depends on the body origin).
+enum class SplineForm { coupled, split };
+
+/// @brief A uniform C^2 cumulative cubic B-spline through (near) control poses Q_0..Q_{n-1},
+/// docs/math.md §8.4. Segment i (i = 0..n-4) spans the times [t0 + i dt, t0 + (i+1) dt]:
+/// @f[ \zeta(u) = Q_i\prod_{j=1}^{3}\exp\big(\tilde B_j(u)\,\Omega_{i+j}\big),\qquad \Omega_k = \log(Q_{k-1}^*Q_k) @f]
+/// with the cumulative basis @f$ \tilde B_1 = (5 + 3u - 3u^2 + u^3)/6 @f$,
+/// @f$ \tilde B_2 = (1 + 3u + 3u^2 - 2u^3)/6 @f$, @f$ \tilde B_3 = u^3/6 @f$ (Kim, Kim & Shin,
+/// "A general construction scheme for unit quaternion curves with simple high order
+/// derivatives", SIGGRAPH 1995). It approximates the control poses (it does not pass through
+/// them). Made by try_make() only, which validates the data in every build.
+template <class T>
+class CubicBSpline {
+public:
+    /// @brief A validated spline, or why not: at least 4 control poses, finite t0, finite
+    /// dt > 0, finite and unit poses (within Tolerance<T>::unit()). Signs are aligned
+    /// (r_k . r_{k+1} >= 0) and the logs of consecutive differences computed once here.
+    [[nodiscard]] static Expected<CubicBSpline> try_make(scalar_t<T> t0, scalar_t<T> dt,
+                                                         std::vector<DualQuaternion<T>> controls,
+                                                         SplineForm form = SplineForm::coupled) {
+        using E = Expected<CubicBSpline>;
+        const T start = t0;
+        const T step = dt;
+        if (controls.size() < 4) {
+            return E::failure("CubicBSpline: " + std::to_string(controls.size()) +
+                              " control poses; a cubic B-spline needs at least 4");
+        }
+        if (!std::isfinite(start)) {
+            return E::failure("CubicBSpline: t0 is " + detail::format_number(start) +
+                              "; the start time must be finite");
+        }
+        if (!(step > T(0)) || !std::isfinite(step)) {
+            return E::failure("CubicBSpline: dt is " + detail::format_number(step) +
+                              "; the knot spacing must be finite and positive");
+        }
+        for (std::size_t k = 0; k < controls.size(); ++k) {
+            const std::string at = "controls[" + std::to_string(k) + "]";
+            const DualQuaternion<T>& z = controls[k];
+            if (!detail::is_finite(z.real) || !detail::is_finite(z.dual)) {
+                return E::failure("CubicBSpline: " + at +
+                                  " has a NaN or infinite component; poses must be finite");
+            }
+            if (!is_unit(z)) {
+                return E::failure(
+                    "CubicBSpline: " + at + " is not a unit dual quaternion (|r|^2 - 1 = " +
+                    detail::format_number(dot(z.real, z.real) - T(1)) +
+                    ", r.d = " + detail::format_number(dot(z.real, z.dual)) + "); normalize() it");
+            }
+            if (k > 0 && dot(controls[k - 1].real, z.real) < T(0)) {
+                controls[k] = -z;
+            }
+        }
+        CubicBSpline s(start, step, std::move(controls), form);
+        return E::success(std::move(s));
+    }
+
+    [[nodiscard]] T t0() const noexcept { return t0_; }
+    [[nodiscard]] T dt() const noexcept { return dt_; }
+    [[nodiscard]] SplineForm form() const noexcept { return form_; }
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& controls() const noexcept {
+        return controls_;
+    }
+    /// Number of segments, n - 3; the spline's times are [t0, t0 + segments() dt].
+    [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
+    /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only).
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& steps() const noexcept { return steps_; }
+    /// The control translations (split form; empty for coupled).
+    [[nodiscard]] const std::vector<Vector3<T>>& translations() const noexcept {
+        return translations_;
+    }
+
+private:
+    CubicBSpline(T t0, T dt, std::vector<DualQuaternion<T>> controls, SplineForm form)
+        : t0_(t0), dt_(dt), form_(form), controls_(std::move(controls)) {
+        for (std::size_t k = 1; k < controls_.size(); ++k) {
+            const DualQuaternion<T>& a = controls_[k - 1];
+            const DualQuaternion<T>& b = controls_[k];
+            if (form_ == SplineForm::coupled) {
+                steps_.push_back(log(normalize(conjugate(a) * b)));
+            } else {
+                steps_.push_back(log(from_rotation(normalize(conjugate(a.real) * b.real))));
+            }
+        }
+        if (form_ == SplineForm::split) {
+            for (const DualQuaternion<T>& z : controls_) {
+                translations_.push_back(translation(z));
+            }
+        }
+    }
+    T t0_, dt_;
+    SplineForm form_;
+    std::vector<DualQuaternion<T>> controls_;
+    std::vector<DualQuaternion<T>> steps_;
+    std::vector<Vector3<T>> translations_;
+};
+
+namespace detail {
+
+/// The cumulative cubic basis B~_1..3 (u) and its first two derivatives in u.
+template <class T>
+struct CumulativeBasis {
+    T b[3], d1[3], d2[3];
+};
+template <class T>
+[[nodiscard]] constexpr CumulativeBasis<T> cumulative_cubic_basis(T u) noexcept {
+    const T u2 = u * u;
+    const T u3 = u2 * u;
+    const T v = T(1) - u;
+    return {{(T(5) + T(3) * u - T(3) * u2 + u3) / T(6),
+             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) / T(6), u3 / T(6)},
+            {v * v / T(2), (T(1) + T(2) * u - T(2) * u2) / T(2), u2 / T(2)},
+            {u - T(1), T(1) - T(2) * u, u}};
+}
+
+/// Q_i prod exp(B~_j Omega_{i+j}) and its derivatives in u up to Order, by the body-frame
+/// recurrences of Sommer et al. (CVPR 2020), docs/math.md §8.4:
+///   xi_j = A_j* xi_{j-1} A_j + B~'_j Omega_j,
+///   xi'_j = A_j* xi'_{j-1} A_j + B~'_j [A_j* xi_{j-1} A_j, Omega_j] + B~''_j Omega_j,
+///   zeta' = zeta xi, zeta'' = zeta (xi^2 + xi').
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
+                                                     const DualQuaternion<T>* omega,
+                                                     const CumulativeBasis<T>& k) {
+    DualQuaternion<T> z = q0;
+    DualQuaternion<T> xi{};
+    DualQuaternion<T> xi_dot{};
+    for (int j = 0; j < 3; ++j) {
+        const DualQuaternion<T>& w = omega[j];
+        const DualQuaternion<T> a = exp(k.b[j] * w);
+        z = z * a;
+        if constexpr (Order >= 1) {
+            const DualQuaternion<T> ac = conjugate(a);
+            const DualQuaternion<T> eta = j == 0 ? DualQuaternion<T>{} : ac * xi * a;
+            if constexpr (Order >= 2) {
+                const DualQuaternion<T> moved = j == 0 ? DualQuaternion<T>{} : ac * xi_dot * a;
+                xi_dot = moved + k.d1[j] * (eta * w - w * eta) + k.d2[j] * w;
+            }
+            xi = eta + k.d1[j] * w;
+        }
+    }
+    PoseAcceleration<T> r{z, {}, {}};
+    if constexpr (Order >= 1) r.first = z * xi;
+    if constexpr (Order >= 2) r.second = z * (xi * xi + xi_dot);
+    return r;
+}
+
+/// Segment i at u, derivatives in time (d/dt = (d/du) / dt).
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
+    const CumulativeBasis<T> k = cumulative_cubic_basis(u);
+    const T inv_dt = T(1) / s.dt();
+    const DualQuaternion<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
+    if (s.form() == SplineForm::coupled) {
+        PoseAcceleration<T> r = cumulative_product<Order>(s.controls()[i], omega, k);
+        r.first = inv_dt * r.first;
+        r.second = (inv_dt * inv_dt) * r.second;
+        return r;
+    }
+    // Split: the rotation by the same product on rotations (dual parts zero), the translation
+    // p = p_i + sum B~_j (p_{i+j} - p_{i+j-1}); then zeta = r + eps 1/2 p r and its derivatives.
+    const PoseAcceleration<T> rot =
+        cumulative_product<Order>(from_rotation(s.controls()[i].real), omega, k);
+    const Vector3<T>* p = s.translations().data() + i;
+    Vector3<T> pos = p[0];
+    Vector3<T> vel{T(0), T(0), T(0)};
+    Vector3<T> acc{T(0), T(0), T(0)};
+    for (std::size_t j = 0; j < 3; ++j) {
+        const Vector3<T> dp = p[j + 1] - p[j];
+        pos = pos + k.b[j] * dp;
+        vel = vel + k.d1[j] * dp;
+        acc = acc + k.d2[j] * dp;
+    }
+    const Quaternion<T>& r = rot.pose.real;
+    const Quaternion<T> r1 = inv_dt * rot.first.real;
+    const Quaternion<T> r2 = (inv_dt * inv_dt) * rot.second.real;
+    vel = inv_dt * vel;
+    acc = (inv_dt * inv_dt) * acc;
+    const Quaternion<T> P = pure(pos);
+    const Quaternion<T> V = pure(vel);
+    return {{r, T(0.5) * (P * r)},
+            {r1, T(0.5) * (V * r + P * r1)},
+            {r2, T(0.5) * (pure(acc) * r + T(2) * (V * r1) + P * r2)}};
+}
+
+/// The segment of t and its parameter: i = floor((t - t0) / dt) within [0, segments - 1],
+/// u = (t - t0) / dt - i (outside [0, 1] beyond the ends: the end polynomials continue).
+/// NaN t gives segment 0 and a NaN u.
+template <class T>
+[[nodiscard]] std::pair<std::size_t, T> bspline_locate(const CubicBSpline<T>& s, T t) noexcept {
+    const T x = (t - s.t0()) / s.dt();
+    T f = std::floor(x);
+    const T last = T(s.segments() - 1);
+    if (!(f >= T(0))) f = T(0);
+    if (f > last) f = last;
+    return {static_cast<std::size_t>(f), x - f};
+}
+
+}  // namespace detail
+
+/// @brief Segment `segment` at parameter u with the first and second time derivatives.
+/// @pre segment < spline.segments() (checked; with checks off it is clamped).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_segment(const CubicBSpline<T>& spline, std::size_t segment,
+                                                 scalar_t<T> u) {
+    DUALQUAT_ASSERT(segment < spline.segments(), "sample_segment: no such segment");
+    return detail::bspline_segment<2>(spline, std::min(segment, spline.segments() - 1), T(u));
+}
+
+/// @brief The spline's pose at time t (outside [t0, t0 + segments dt] the end segments'
+/// polynomials continue). NaN t gives NaN.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const CubicBSpline<T>& spline, scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    return detail::bspline_segment<0>(spline, i, u).pose;
+}
+
+/// @brief The pose and its time derivative (O(k) recurrence; body_twist() for velocities).
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const CubicBSpline<T>& spline, scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    const PoseAcceleration<T> r = detail::bspline_segment<1>(spline, i, u);
+    return {r.pose, r.first};
+}
+
+/// @brief The pose with its first and second time derivatives (C^2 across segments).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_acceleration(const CubicBSpline<T>& spline,
+                                                      scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    return detail::bspline_segment<2>(spline, i, u);
+}
+
 }  // namespace dualquat
 
 #endif  // DUALQUAT_TRAJECTORY_HPP
