@@ -761,3 +761,175 @@ TEST_SUITE("trajectory") {
         fails_with(dq::CubicBSpline<T>::try_make(0, 1, bad), "controls[2] is not a unit");
     }
 }
+
+namespace {
+
+template <class T>
+dq::InterpolatingSpline<T> make_interpolating(std::vector<T> times, std::vector<DQ<T>> poses) {
+    auto e = dq::InterpolatingSpline<T>::try_make(std::move(times), std::move(poses));
+    REQUIRE_MESSAGE(e.has_value(), e.error());
+    return std::move(e).value();
+}
+
+}  // namespace
+
+TEST_SUITE("trajectory") {
+    TEST_CASE_TEMPLATE("the interpolating spline passes through every key and is C1 there", T,
+                       float, double) {
+        Rng rng{41};
+        const T tol = is_float_v<T> ? chained_tol<T>() : T(1e-10);
+        for (int rep = 0; rep < 10; ++rep) {
+            CAPTURE(rep);
+            const std::vector<DQ<T>> keys = hard_controls<T>(rng, 9);
+            const std::vector<T> times = random_times<T>(rng, 9);
+            const dq::InterpolatingSpline<T> s = make_interpolating(times, keys);
+            const real scale = scale_of(keys);
+            for (std::size_t i = 0; i < keys.size(); ++i) {
+                CAPTURE(i);
+                CHECK(dq::sample(s, times[i]) == approx_pose(keys[i], single_op_tol<T>(), scale));
+                if (i == 0 || i + 1 == keys.size()) continue;
+                // Left limit: the previous interval just before the key.
+                const T before = std::nextafter(times[i], -std::numeric_limits<T>::infinity());
+                const dq::PoseVelocity<T> l = dq::sample_velocity(s, before);
+                const dq::PoseVelocity<T> r = dq::sample_velocity(s, times[i]);
+                const Eight er = eight(r.derivative);
+                CHECK(diff(eight(l.derivative), er, sign_of(eight(l.pose), eight(r.pose)),
+                           std::max(scale, max_abs(er))) <= tol);
+            }
+        }
+    }
+
+    TEST_CASE_TEMPLATE(
+        "the interpolating spline's body velocity at a key is the neighbours' weighted rate", T,
+        float, double) {
+        Rng rng{42};
+        const std::vector<DQ<T>> keys = random_keys<T>(rng, 5);
+        const std::vector<T> times = {T(0), T(0.5), T(2), T(2.25), T(4)};
+        const dq::InterpolatingSpline<T> s = make_interpolating(times, keys);
+        const std::vector<DQ<T>>& z = s.poses();
+        const real scale = scale_of(keys);
+        for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+            CAPTURE(i);
+            // 2 log(z_k* z_{k+1}) / h_k by the screw parameters (docs/math.md §3).
+            auto rate = [&](std::size_t k) {
+                const dq::ScrewParameters<T> sp =
+                    dq::to_screw(dq::normalize(dq::conjugate(z[k]) * z[k + 1]));
+                const T h = times[k + 1] - times[k];
+                return dq::Twist<T>{
+                    (sp.angle / h) * sp.direction,
+                    (T(1) / h) * (sp.distance * sp.direction + sp.angle * sp.moment)};
+            };
+            const dq::Twist<T> a = rate(i - 1);
+            const dq::Twist<T> b = rate(i);
+            const T h0 = times[i] - times[i - 1];
+            const T h1 = times[i + 1] - times[i];
+            const T w0 = h1 / (h0 + h1);
+            const T w1 = h0 / (h0 + h1);
+            const dq::Twist<T> got = dq::body_twist(dq::sample_velocity(s, times[i]));
+            CHECK(vec_diff(got.angular, w0 * a.angular + w1 * b.angular) <= chained_tol<T>());
+            CHECK(vec_diff(got.linear, w0 * a.linear + w1 * b.linear) / scale <=
+                  chained_tol<T>() * T(10));  // the moments' 1/theta conditioning (angles >= 0.05)
+        }
+    }
+
+    TEST_CASE_TEMPLATE("the interpolating spline is ScLERP for keys on one screw at a uniform rate",
+                       T, float, double) {
+        Rng rng{43};
+        for (int rep = 0; rep < 20; ++rep) {
+            CAPTURE(rep);
+            const DQ<T> a = random_pose<T>(rng);
+            const DQ<T> x = dq::normalize(
+                dq::conjugate(a) * pose_with_relative_angle<T>(rng, a, 0.1 + 2 * rng.uniform01()));
+            std::vector<DQ<T>> keys{a};
+            std::vector<T> times{T(0)};
+            for (int k = 1; k < 5; ++k) {
+                keys.push_back(dq::normalize(a * dq::pow(x.real.w < T(0) ? -x : x, T(k))));
+                times.push_back(T(0.75) * T(k));
+            }
+            const dq::InterpolatingSpline<T> s = make_interpolating(times, keys);
+            const real scale = scale_of(keys);
+            for (T t : {T(0.1), T(1.2), T(2.0), T(2.9)}) {
+                CAPTURE(t);
+                const std::size_t i = std::size_t(t / T(0.75));
+                CHECK(dq::sample(s, t) ==
+                      approx_pose(dq::sclerp(keys[i], keys[i + 1], (t - times[i]) / T(0.75)),
+                                  chained_tol<T>() * T(10), scale));
+            }
+        }
+        // Two keys: sclerp.
+        const DQ<T> a = random_pose<T>(rng);
+        const DQ<T> b = random_pose<T>(rng);
+        const dq::InterpolatingSpline<T> two = make_interpolating<T>({T(0), T(1)}, {a, b});
+        for (T t : {T(0), T(0.3), T(0.8), T(1)}) {
+            CHECK(dq::sample(two, t) == approx_pose(dq::sclerp(a, b, t), chained_tol<T>(), 20));
+        }
+    }
+
+    TEST_CASE_TEMPLATE("the interpolating spline is left- and right-invariant", T, float, double) {
+        Rng rng{44};
+        for (int rep = 0; rep < 10; ++rep) {
+            CAPTURE(rep);
+            const std::vector<DQ<T>> keys = random_keys<T>(rng, 6);
+            const std::vector<T> times = random_times<T>(rng, 6);
+            const DQ<T> c = random_pose<T>(rng);
+            const DQ<T> d = random_pose<T>(rng);
+            std::vector<DQ<T>> ck, kd;
+            for (const DQ<T>& z : keys) {
+                ck.push_back(dq::normalize(c * z));
+                kd.push_back(dq::normalize(z * d));
+            }
+            const dq::InterpolatingSpline<T> s = make_interpolating(times, keys);
+            const dq::InterpolatingSpline<T> sc = make_interpolating(times, ck);
+            const dq::InterpolatingSpline<T> sd = make_interpolating(times, kd);
+            const real scale = scale_of(keys) + scale_of(ck) + scale_of(kd);
+            for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+                const T t = times[i] + T(0.4) * (times[i + 1] - times[i]);
+                CAPTURE(t);
+                CHECK(dq::sample(sc, t) ==
+                      approx_pose(c * dq::sample(s, t), chained_tol<T>() * T(10), scale));
+                CHECK(dq::sample(sd, t) ==
+                      approx_pose(dq::sample(s, t) * d, chained_tol<T>() * T(10), scale));
+            }
+        }
+    }
+
+    TEST_CASE(
+        "the interpolating spline's derivatives are those of its values (central differences, "
+        "double)") {
+        Rng rng{45};
+        const std::vector<DQ<double>> keys = hard_controls<double>(rng, 7);
+        const std::vector<double> times = random_times<double>(rng, 7);
+        const dq::InterpolatingSpline<double> s = make_interpolating(times, keys);
+        const real scale = scale_of(keys);
+        for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+            CAPTURE(i);
+            const double h = times[i + 1] - times[i];
+            const double t = times[i] + 0.37 * h;
+            const double e = 1e-4 * h;
+            const dq::PoseAcceleration<double> m = dq::sample_acceleration(s, t);
+            Eight d1{}, d2{};
+            const Eight p = eight(dq::sample(s, t + e)), q = eight(dq::sample(s, t - e));
+            const Eight p2 = eight(dq::sample(s, t + 2 * e)), q2 = eight(dq::sample(s, t - 2 * e));
+            const Eight c = eight(m.pose);
+            for (std::size_t k = 0; k < 8; ++k) {  // fourth-order differences
+                d1[k] = (8 * (p[k] - q[k]) - (p2[k] - q2[k])) / (12 * real(e));
+                d2[k] =
+                    (16 * (p[k] + q[k]) - (p2[k] + q2[k]) - 30 * c[k]) / (12 * real(e) * real(e));
+            }
+            CHECK(diff(eight(m.first), d1, 1, std::max(scale, max_abs(d1))) <= 1e-8);
+            CHECK(diff(eight(m.second), d2, 1, std::max(scale, max_abs(d2))) <= 1e-5);
+        }
+    }
+
+    TEST_CASE_TEMPLATE("InterpolatingSpline::try_make says which element is wrong", T, float,
+                       double) {
+        Rng rng{46};
+        const std::vector<DQ<T>> keys = random_keys<T>(rng, 3);
+        const auto e = dq::InterpolatingSpline<T>::try_make({T(0), T(2), T(1)}, keys);
+        CAPTURE(e.error());
+        CHECK(!e.has_value());
+        CHECK(e.error().rfind("InterpolatingSpline: times[2] = 1 is before times[1]", 0) == 0);
+        const dq::InterpolatingSpline<T> one = make_interpolating<T>({T(3)}, {keys[1]});
+        CHECK(dq::sample(one, T(-7)) == approx_pose(keys[1], T(0)));
+    }
+}

@@ -3,7 +3,8 @@
 
 /// @file
 /// @brief Trajectories: twists, the closed-form time derivatives of the four interpolators,
-/// keyframe tracks and the cumulative cubic B-spline on dual quaternions (docs/math.md §8).
+/// keyframe tracks, the cumulative cubic B-spline on dual quaternions and an interpolating C^1
+/// spline (docs/math.md §8).
 ///
 /// A motion zeta(t) (body to world, x' = R x + p) has the derivative zeta'(t). Its twist:
 /// - body frame: @f$ \zeta^*\dot\zeta = \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) @f$, with
@@ -722,6 +723,134 @@ template <class T>
                                                       scalar_t<T> t) {
     const auto [i, u] = detail::bspline_locate(spline, T(t));
     return detail::bspline_segment<2>(spline, i, u);
+}
+
+// -------------------------------------------------- interpolating C^1 spline (cumulative Hermite)
+
+namespace detail {
+
+/// The cumulative cubic Bernstein basis (Kim, Kim & Shin 1995, the Hermite/Bezier form):
+/// 1 - (1 - u)^3, 3u^2 - 2u^3, u^3, with derivatives in u.
+template <class T>
+[[nodiscard]] constexpr CumulativeBasis<T> cumulative_bernstein_basis(T u) noexcept {
+    const T v = T(1) - u;
+    const T u2 = u * u;
+    return {{T(1) - v * v * v, T(3) * u2 - T(2) * u2 * u, u2 * u},
+            {T(3) * v * v, T(6) * u * v, T(3) * u2},
+            {T(-6) * v, T(6) - T(12) * u, T(6) * u}};
+}
+
+}  // namespace detail
+
+/// @brief A C^1 spline through every key (t_i, zeta_i), any spacing: on each interval the
+/// cumulative cubic Hermite curve of Kim, Kim & Shin (1995) on dual quaternions, with body
+/// velocities at the keys from the neighbours (docs/math.md §8.5):
+/// @f[ \zeta(u) = \zeta_i\,e^{\tilde\beta_1(u)\,\omega_1}e^{\tilde\beta_2(u)\,\omega_2}e^{\tilde\beta_3(u)\,\omega_3},\quad \omega_1 = \tfrac{h_i}{3}\xi_i,\ \omega_3 = \tfrac{h_i}{3}\xi_{i+1},\ \omega_2 = \log\big(e^{-\omega_1}\zeta_i^*\zeta_{i+1}e^{-\omega_3}\big) @f]
+/// @f[ \xi_i = \frac{h_i\,\ell_{i-1} + h_{i-1}\,\ell_i}{h_{i-1} + h_i},\qquad \ell_k = \frac{\log(\zeta_k^*\zeta_{k+1})}{h_k} @f]
+/// (xi = zeta* zeta', half the body twist; one-sided at the end keys). It passes through every
+/// key, its body velocity at key i is 2 xi_i from both sides (C^1; not C^2), it is bi-invariant,
+/// and keys on one screw at a uniform rate give ScLERP exactly. Outside the keys' times the end
+/// intervals' curves continue. Made by try_make() only.
+template <class T>
+class InterpolatingSpline {
+public:
+    /// @brief A validated spline, or why not: the checks of Track::try_make (at least one key,
+    /// one time per pose, finite strictly increasing times, finite unit poses).
+    [[nodiscard]] static Expected<InterpolatingSpline> try_make(
+        std::vector<T> times, std::vector<DualQuaternion<T>> poses) {
+        Expected<Track<T>> track = Track<T>::try_make(std::move(times), std::move(poses));
+        if (!track) {
+            std::string message = track.error();
+            message.replace(0, 5, "InterpolatingSpline");  // "Track" -> the type the caller made
+            return Expected<InterpolatingSpline>::failure(std::move(message));
+        }
+        return Expected<InterpolatingSpline>::success(
+            InterpolatingSpline(std::move(track).value()));
+    }
+
+    [[nodiscard]] const std::vector<T>& times() const noexcept { return keys_.times(); }
+    /// The keys, signs aligned (r_i . r_{i+1} >= 0).
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept {
+        return keys_.poses();
+    }
+    /// omega_1, omega_2, omega_3 of interval i at [3 i .. 3 i + 2] (u units).
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& segment_logs() const noexcept {
+        return omega_;
+    }
+
+private:
+    explicit InterpolatingSpline(Track<T> keys) : keys_(std::move(keys)) {
+        const std::vector<T>& t = keys_.times();
+        const std::vector<DualQuaternion<T>>& z = keys_.poses();
+        const std::size_t n = t.size();
+        if (n < 2) return;
+        std::vector<DualQuaternion<T>> rate(n - 1);  // l_k
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            rate[k] = (T(1) / (t[k + 1] - t[k])) * log(normalize(conjugate(z[k]) * z[k + 1]));
+        }
+        std::vector<DualQuaternion<T>> xi(n);
+        xi[0] = rate[0];
+        xi[n - 1] = rate[n - 2];
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+            const T h0 = t[k] - t[k - 1];
+            const T h1 = t[k + 1] - t[k];
+            xi[k] = (T(1) / (h0 + h1)) * (h1 * rate[k - 1] + h0 * rate[k]);
+        }
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const T h = t[k + 1] - t[k];
+            const DualQuaternion<T> w1 = (h / T(3)) * xi[k];
+            const DualQuaternion<T> w3 = (h / T(3)) * xi[k + 1];
+            DualQuaternion<T> mid =
+                normalize(exp(T(-1) * w1) * conjugate(z[k]) * z[k + 1] * exp(T(-1) * w3));
+            // The principal log (w >= 0): the short way for the middle factor; the curve then
+            // ends at -zeta_{k+1} for tangents that turn it past pi (the same pose).
+            if (mid.real.w < T(0)) mid = -mid;
+            omega_.push_back(w1);
+            omega_.push_back(log(mid));
+            omega_.push_back(w3);
+        }
+    }
+    Track<T> keys_;
+    std::vector<DualQuaternion<T>> omega_;
+};
+
+namespace detail {
+
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> interpolating_eval(const InterpolatingSpline<T>& s, T t) {
+    const std::vector<T>& times = s.times();
+    if (times.size() == 1) {
+        return {s.poses()[0], {}, {}};
+    }
+    const std::size_t i = find_segment(times, t);
+    const T h = times[i + 1] - times[i];
+    const T inv_h = T(1) / h;
+    PoseAcceleration<T> r =
+        cumulative_product<Order>(s.poses()[i], s.segment_logs().data() + 3 * i,
+                                  cumulative_bernstein_basis((t - times[i]) / h));
+    r.first = inv_h * r.first;
+    r.second = (inv_h * inv_h) * r.second;
+    return r;
+}
+
+}  // namespace detail
+
+/// @brief The interpolating spline at time t (interval by binary search, O(log n)).
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
+    return detail::interpolating_eval<0>(spline, T(t)).pose;
+}
+/// @brief The pose and its time derivative.
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
+    const PoseAcceleration<T> r = detail::interpolating_eval<1>(spline, T(t));
+    return {r.pose, r.first};
+}
+/// @brief The pose with its first and second time derivatives (the second jumps at keys).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_acceleration(const InterpolatingSpline<T>& spline,
+                                                      scalar_t<T> t) {
+    return detail::interpolating_eval<2>(spline, T(t));
 }
 
 }  // namespace dualquat
