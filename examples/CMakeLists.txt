@@ -9,6 +9,8 @@ set(_dq_example_args_skinning "${CMAKE_CURRENT_BINARY_DIR}")
 
 file(GLOB _dq_example_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(SORT _dq_example_srcs)
+# trajectory_character needs Assimp (below), built only when it is found.
+list(REMOVE_ITEM _dq_example_srcs "${CMAKE_CURRENT_SOURCE_DIR}/trajectory_character.cpp")
 foreach(_src IN LISTS _dq_example_srcs)
   get_filename_component(_name "${_src}" NAME_WE)
   add_executable(example_${_name} "${_src}")
@@ -20,6 +22,24 @@ foreach(_src IN LISTS _dq_example_srcs)
   add_test(NAME example.${_name} COMMAND example_${_name} ${_dq_example_args_${_name}})
   set_tests_properties(example.${_name} PROPERTIES LABELS example)
 endforeach()
+
+# ---- trajectory_character: a bone channel of assimp-testmodels' Testwuson.X as a track, drawn as an
+# SVG. Built when find_package(assimp) succeeds; otherwise its test is skipped (exit 77).
+set(DUALQUAT_ASSIMP_MODEL "/usr/share/assimp/models/X/Testwuson.X" CACHE FILEPATH
+    "The model example_trajectory_character reads (Debian: assimp-testmodels)")
+set(_dq_example_args_trajectory_character
+    "${DUALQUAT_ASSIMP_MODEL}" "${CMAKE_CURRENT_BINARY_DIR}/trajectory_character.svg")
+find_package(assimp CONFIG QUIET)
+if(assimp_FOUND AND TARGET assimp::assimp)
+  add_executable(example_trajectory_character trajectory_character.cpp)
+  target_link_libraries(example_trajectory_character PRIVATE dualquat::dualquat assimp::assimp)
+  add_test(NAME example.trajectory_character
+           COMMAND example_trajectory_character ${_dq_example_args_trajectory_character})
+else()
+  message(STATUS "dualquat: Assimp not found: example_trajectory_character is not built")
+  add_test(NAME example.trajectory_character COMMAND sh -c "exit 77")
+endif()
+set_tests_properties(example.trajectory_character PROPERTIES LABELS example SKIP_RETURN_CODE 77)
 
 # ---- checks of the files the examples write (python3 stdlib only), run after them (fixtures)
 find_package(Python3 COMPONENTS Interpreter)
@@ -35,6 +55,15 @@ else()
                      sep dlb sclerp kenlerp-0 kenlerp-0.5 kenlerp-1 kenlerp-2)
     set_tests_properties(example.trajectories_svg.check PROPERTIES
       LABELS example FIXTURES_REQUIRED dq_trajectories_svg)
+  endif()
+  if(TARGET example_trajectory_character)
+    # Well-formed SVG with a path per curve (the ids of examples/trajectory_character.cpp).
+    set_tests_properties(example.trajectory_character PROPERTIES FIXTURES_SETUP dq_traj_character)
+    add_test(NAME example.trajectory_character.check
+             COMMAND Python3::Interpreter "${_dq_checks}/check_svg.py"
+                     "${CMAKE_CURRENT_BINARY_DIR}/trajectory_character.svg" sep interpolating bspline)
+    set_tests_properties(example.trajectory_character.check PROPERTIES
+      LABELS example FIXTURES_REQUIRED dq_traj_character SKIP_RETURN_CODE 77)
   endif()
   if(TARGET example_interactive)
     # Headless Chromium: no script errors, the DOM marker set after drawing, a non-blank

@@ -144,13 +144,45 @@ template <class T>
     return {r_dot, T(0.5) * (pure(p_dot) * r + pure(p) * r_dot)};
 }
 
-/// X = A* B' (B' = +-B by the shortest-path rule), renormalized: its defect is about the sum of
-/// the inputs', which may exceed what log() accepts.
+/// What the derivatives of ScLERP, SEP and KenLERP need of a key pair, independent of t: the log
+/// of X = A* B' (B' = +-B by the shortest-path rule; X renormalized, its defect is about the sum
+/// of the inputs', which may exceed what log() accepts) and the chord p_B - p_A. The real part of
+/// log X is the log of the relative rotation r_A* r_B' (log() reads only the real part for it).
+/// A Track computes them once per key interval.
 template <class T>
-[[nodiscard]] DualQuaternion<T> relative_motion(const DualQuaternion<T>& a,
-                                                const DualQuaternion<T>& b) {
+struct SegmentRates {
+    DualQuaternion<T> log_x;
+    Vector3<T> chord;
+};
+
+template <class T>
+[[nodiscard]] SegmentRates<T> segment_rates(const DualQuaternion<T>& a,
+                                            const DualQuaternion<T>& b) {
     const T sg = shortest_path_sign(dot(a.real, b.real));
-    return normalize(conjugate(a) * (sg * b));
+    return {log(normalize(conjugate(a) * (sg * b))), translation(b) - translation(a)};
+}
+
+/// dzeta/dt of ScLERP at its value z: z log X.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sclerp_derivative(const DualQuaternion<T>& z,
+                                                  const SegmentRates<T>& k) noexcept {
+    return z * k.log_x;
+}
+
+/// dzeta/dt of SEP at its value z: r' = r log Y, p' = the chord.
+template <class T>
+[[nodiscard]] DualQuaternion<T> seplerp_derivative(const DualQuaternion<T>& z,
+                                                   const SegmentRates<T>& k) noexcept {
+    return rotation_translation_derivative(z.real, z.real * k.log_x.real, translation(z), k.chord);
+}
+
+/// dzeta/dt of KenLERP at its value z: the rotation of SEP, p' = (1 - beta) chord + beta R v_X.
+template <class T>
+[[nodiscard]] DualQuaternion<T> kenlerp_derivative(const DualQuaternion<T>& z,
+                                                   const SegmentRates<T>& k, T beta) noexcept {
+    const Vector3<T> screw_velocity = rotate(z.real, T(2) * vector_part(k.log_x.dual));
+    const Vector3<T> p_dot = (T(1) - beta) * k.chord + beta * screw_velocity;
+    return rotation_translation_derivative(z.real, z.real * k.log_x.real, translation(z), p_dot);
 }
 
 }  // namespace detail
@@ -163,9 +195,8 @@ template <class T>
 [[nodiscard]] PoseVelocity<T> sclerp_velocity(const DualQuaternion<T>& a,
                                               const DualQuaternion<T>& b, scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp_velocity: inputs must be unit");
-    const DualQuaternion<T> l = log(detail::relative_motion(a, b));
     const DualQuaternion<T> z = sclerp(a, b, t);
-    return {z, z * l};
+    return {z, detail::sclerp_derivative(z, detail::segment_rates(a, b))};
 }
 
 /// @brief SEP and its derivative in t, docs/math.md §8.2:
@@ -175,13 +206,8 @@ template <class T>
 [[nodiscard]] PoseVelocity<T> seplerp_velocity(const DualQuaternion<T>& a,
                                                const DualQuaternion<T>& b, scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp_velocity: inputs must be unit");
-    const T sg = detail::shortest_path_sign(dot(a.real, b.real));
-    const Quaternion<T> y = normalize(conjugate(a.real) * (sg * b.real));
-    const Quaternion<T> log_y = log(from_rotation(y)).real;  // (0, phi n)
     const DualQuaternion<T> z = seplerp(a, b, t);
-    const Quaternion<T> r_dot = z.real * log_y;
-    return {z, detail::rotation_translation_derivative(z.real, r_dot, translation(z),
-                                                       translation(b) - translation(a))};
+    return {z, detail::seplerp_derivative(z, detail::segment_rates(a, b))};
 }
 
 /// @brief KenLERP and its derivative in t, docs/math.md §8.2: the rotation of SEP, and
@@ -193,13 +219,8 @@ template <class T>
                                                const DualQuaternion<T>& b, scalar_t<T> t,
                                                scalar_t<T> beta) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp_velocity: inputs must be unit");
-    const T bt = beta;
-    const DualQuaternion<T> l = log(detail::relative_motion(a, b));
-    const DualQuaternion<T> z = kenlerp(a, b, t, bt);
-    const Quaternion<T> r_dot = z.real * l.real;
-    const Vector3<T> screw_velocity = rotate(z.real, T(2) * vector_part(l.dual));
-    const Vector3<T> p_dot = (T(1) - bt) * (translation(b) - translation(a)) + bt * screw_velocity;
-    return {z, detail::rotation_translation_derivative(z.real, r_dot, translation(z), p_dot)};
+    const DualQuaternion<T> z = kenlerp(a, b, t, beta);
+    return {z, detail::kenlerp_derivative(z, detail::segment_rates(a, b), T(beta))};
 }
 
 /// @brief DLB and its derivative in t, docs/math.md §8.2: with m = (1 - t) A + t B', its dual
@@ -319,13 +340,24 @@ public:
     [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept { return poses_; }
     [[nodiscard]] const TrackOptions<T>& options() const noexcept { return options_; }
     [[nodiscard]] std::size_t size() const noexcept { return times_.size(); }
+    /// Per key interval, what the velocity needs besides the value (empty for DLB).
+    [[nodiscard]] const std::vector<detail::SegmentRates<T>>& rates() const noexcept {
+        return rates_;
+    }
 
 private:
     Track(std::vector<T> times, std::vector<DualQuaternion<T>> poses, TrackOptions<T> options)
-        : times_(std::move(times)), poses_(std::move(poses)), options_(options) {}
+        : times_(std::move(times)), poses_(std::move(poses)), options_(options) {
+        if (options_.interpolator != Interpolator::dlb) {
+            for (std::size_t i = 0; i + 1 < poses_.size(); ++i) {
+                rates_.push_back(detail::segment_rates(poses_[i], poses_[i + 1]));
+            }
+        }
+    }
     std::vector<T> times_;
     std::vector<DualQuaternion<T>> poses_;
     TrackOptions<T> options_;
+    std::vector<detail::SegmentRates<T>> rates_;
 };
 
 namespace detail {
@@ -425,19 +457,24 @@ template <class T>
     const DualQuaternion<T>& a = track.poses()[s.i];
     if (s.hold) return {a, DualQuaternion<T>{}};
     const DualQuaternion<T>& b = track.poses()[s.i + 1];
+    const T beta = track.options().beta;
     PoseVelocity<T> m{};
+    // The value by the interpolator itself, the derivative from the interval's rates.
     switch (track.options().interpolator) {
         case Interpolator::seplerp:
-            m = seplerp_velocity(a, b, s.u);
+            m.pose = seplerp(a, b, s.u);
+            m.derivative = seplerp_derivative(m.pose, track.rates()[s.i]);
             break;
         case Interpolator::dlb:
             m = dlb_velocity(a, b, s.u);
             break;
         case Interpolator::sclerp:
-            m = sclerp_velocity(a, b, s.u);
+            m.pose = sclerp(a, b, s.u);
+            m.derivative = sclerp_derivative(m.pose, track.rates()[s.i]);
             break;
         case Interpolator::kenlerp:
-            m = kenlerp_velocity(a, b, s.u, track.options().beta);
+            m.pose = kenlerp(a, b, s.u, beta);
+            m.derivative = kenlerp_derivative(m.pose, track.rates()[s.i], beta);
             break;
     }
     m.derivative = s.inv_dt * m.derivative;  // d/dt = (d/du) / (t_{i+1} - t_i)
