@@ -120,11 +120,11 @@ dq::PoseVelocity<T> textbook_bspline_velocity(const dq::CubicBSpline<T>& s, T t)
                     (T(1) + T(3) * u + T(3) * u * u - T(2) * u * u * u) / T(6), u * u * u / T(6)};
     const T db[3] = {(T(1) - u) * (T(1) - u) / T(2), (T(1) + T(2) * u - T(2) * u * u) / T(2),
                      u * u / T(2)};
-    const DQ<T>* omega = s.steps().data() + i;
+    const auto* step = s.steps().data() + i;
     DQ<T> a[3], da[3];
     for (std::size_t j = 0; j < 3; ++j) {
-        a[j] = dq::exp(b[j] * omega[j]);
-        da[j] = a[j] * (db[j] * omega[j]);
+        a[j] = dq::exp(b[j] * step[j].log);
+        da[j] = a[j] * (db[j] * step[j].log);
     }
     const DQ<T>& q = s.controls()[i];
     const DQ<T> a12 = a[0] * a[1];

@@ -933,3 +933,32 @@ TEST_SUITE("trajectory") {
         CHECK(dq::sample(one, T(-7)) == approx_pose(keys[1], T(0)));
     }
 }
+
+TEST_SUITE("trajectory") {
+    TEST_CASE_TEMPLATE(
+        "spline steps whose screw moment overflows use exp (rotations near the underflow)", T,
+        float, double) {
+        // A rotation of 2 * 1e-39 (float, subnormal) or 2 * 1e-309 (double) with a sideways
+        // translation of 10: the moment u_perp / |omega| overflows, the step takes exp().
+        const T tiny = is_float_v<T> ? T(1e-39) : T(1e-309);
+        const DQ<T> q1 = dq::from_rotation_translation(dq::Quaternion<T>{T(1), tiny, T(0), T(0)},
+                                                       dq::Vector3<T>{T(0), T(10), T(0)});
+        const DQ<T> q1_exact = dq::from_translation(dq::Vector3<T>{T(0), T(10), T(0)});
+        const DQ<T> q2 = dq::from_translation(dq::Vector3<T>{T(1), T(12), T(0)});
+        const DQ<T> q3 = dq::from_translation(dq::Vector3<T>{T(3), T(13), T(1)});
+        const std::vector<DQ<T>> c = {DQ<T>::identity(), q1, q2, q3, DQ<T>::identity()};
+        const std::vector<DQ<T>> c_exact = {DQ<T>::identity(), q1_exact, q2, q3, DQ<T>::identity()};
+        const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, dq::SplineForm::coupled);
+        const dq::CubicBSpline<T> e = make_spline(T(0), T(1), c_exact, dq::SplineForm::coupled);
+        REQUIRE(!s.steps()[0].screw_ok);  // the branch under test
+        REQUIRE(e.steps()[0].screw_ok);
+        for (T t : {T(0.2), T(0.9), T(1.4)}) {
+            CAPTURE(t);
+            const dq::PoseAcceleration<T> a = dq::sample_acceleration(s, t);
+            const dq::PoseAcceleration<T> b = dq::sample_acceleration(e, t);
+            CHECK(a.pose == approx_pose(b.pose, single_op_tol<T>(), 15));
+            CHECK(diff(eight(a.first), eight(b.first), 1, 15) <= single_op_tol<T>());
+            CHECK(diff(eight(a.second), eight(b.second), 1, 15) <= single_op_tol<T>());
+        }
+    }
+}

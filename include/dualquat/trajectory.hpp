@@ -28,6 +28,7 @@
 #include <dualquat/interpolation.hpp>
 #include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
+#include <dualquat/screw.hpp>
 #include <dualquat/vector3.hpp>
 
 namespace dualquat {
@@ -160,6 +161,50 @@ template <class T>
                                             const DualQuaternion<T>& b) {
     const T sg = shortest_path_sign(dot(a.real, b.real));
     return {log(normalize(conjugate(a) * (sg * b))), translation(b) - translation(a)};
+}
+
+/// A log Omega = omega + eps u (pure dual vector) of the splines, with its screw (theta, d, l, m)
+/// so that exp(lambda Omega) = from_screw(lambda theta, lambda d, l, m) (K(13): the power scales
+/// angle and distance and keeps the axis): one sincos and a few products per factor instead of
+/// exp's norm, sincos and series, with the axis found once per step. From log = 1/2 (theta l,
+/// d l + theta m): theta = 2 |omega|, l = omega / |omega|, d = 2 u . l, m = u_perp / |omega|;
+/// omega = 0 is a translation by 2 u. `screw_ok` is false where m is not representable (|omega|
+/// below |u_perp| / max: rotations of 1e-30 rad and less with a translation); those steps use exp.
+template <class T>
+struct LogStep {
+    DualQuaternion<T> log;
+    ScrewParameters<T> screw;
+    bool screw_ok;
+};
+
+template <class T>
+[[nodiscard]] LogStep<T> log_step(const DualQuaternion<T>& log_dq) noexcept {
+    const Vector3<T> w = vector_part(log_dq.real);
+    const Vector3<T> u = vector_part(log_dq.dual);
+    const Vector3<T> zero{T(0), T(0), T(0)};
+    if (w == zero) {
+        if (u == zero) {
+            return {log_dq, {T(0), T(0), {T(0), T(0), T(1)}, zero}, true};
+        }
+        const Direction<T> dir = unit_direction(u);
+        return {log_dq, {T(0), T(2) * dir.length, dir.unit, zero}, true};
+    }
+    const Direction<T> dir = unit_direction(w);
+    const T ul = dot(u, dir.unit);
+    const Vector3<T> m = (u - ul * dir.unit) / dir.length;
+    const bool ok = std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.z);
+    return {log_dq, {T(2) * dir.length, T(2) * ul, dir.unit, m}, ok};
+}
+
+/// exp(lambda Omega) of a LogStep.
+template <class T>
+[[nodiscard]] DualQuaternion<T> exp_step(const LogStep<T>& step, T lambda) {
+    if (!step.screw_ok) {
+        return exp(lambda * step.log);
+    }
+    const ScrewParameters<T>& sp = step.screw;
+    return from_screw(
+        ScrewParameters<T>{lambda * sp.angle, lambda * sp.distance, sp.direction, sp.moment});
 }
 
 /// dzeta/dt of ScLERP at its value z: z log X.
@@ -594,8 +639,9 @@ public:
     }
     /// Number of segments, n - 3; the spline's times are [t0, t0 + segments() dt].
     [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
-    /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only).
-    [[nodiscard]] const std::vector<DualQuaternion<T>>& steps() const noexcept { return steps_; }
+    /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only),
+    /// with their screws.
+    [[nodiscard]] const std::vector<detail::LogStep<T>>& steps() const noexcept { return steps_; }
     /// The control translations (split form; empty for coupled).
     [[nodiscard]] const std::vector<Vector3<T>>& translations() const noexcept {
         return translations_;
@@ -608,9 +654,10 @@ private:
             const DualQuaternion<T>& a = controls_[k - 1];
             const DualQuaternion<T>& b = controls_[k];
             if (form_ == SplineForm::coupled) {
-                steps_.push_back(log(normalize(conjugate(a) * b)));
+                steps_.push_back(detail::log_step(log(normalize(conjugate(a) * b))));
             } else {
-                steps_.push_back(log(from_rotation(normalize(conjugate(a.real) * b.real))));
+                steps_.push_back(
+                    detail::log_step(log(from_rotation(normalize(conjugate(a.real) * b.real)))));
             }
         }
         if (form_ == SplineForm::split) {
@@ -622,7 +669,7 @@ private:
     T t0_, dt_;
     SplineForm form_;
     std::vector<DualQuaternion<T>> controls_;
-    std::vector<DualQuaternion<T>> steps_;
+    std::vector<detail::LogStep<T>> steps_;
     std::vector<Vector3<T>> translations_;
 };
 
@@ -651,14 +698,14 @@ template <class T>
 ///   zeta' = zeta xi, zeta'' = zeta (xi^2 + xi').
 template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
-                                                     const DualQuaternion<T>* omega,
+                                                     const LogStep<T>* omega,
                                                      const CumulativeBasis<T>& k) {
     DualQuaternion<T> z = q0;
     DualQuaternion<T> xi{};
     DualQuaternion<T> xi_dot{};
     for (int j = 0; j < 3; ++j) {
-        const DualQuaternion<T>& w = omega[j];
-        const DualQuaternion<T> a = exp(k.b[j] * w);
+        const DualQuaternion<T>& w = omega[j].log;
+        const DualQuaternion<T> a = exp_step(omega[j], k.b[j]);
         z = z * a;
         if constexpr (Order >= 1) {
             const DualQuaternion<T> ac = conjugate(a);
@@ -681,7 +728,7 @@ template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
     const CumulativeBasis<T> k = cumulative_cubic_basis(u);
     const T inv_dt = T(1) / s.dt();
-    const DualQuaternion<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
+    const LogStep<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
     if (s.form() == SplineForm::coupled) {
         PoseAcceleration<T> r = cumulative_product<Order>(s.controls()[i], omega, k);
         r.first = inv_dt * r.first;
@@ -811,7 +858,7 @@ public:
         return keys_.poses();
     }
     /// omega_1, omega_2, omega_3 of interval i at [3 i .. 3 i + 2] (u units).
-    [[nodiscard]] const std::vector<DualQuaternion<T>>& segment_logs() const noexcept {
+    [[nodiscard]] const std::vector<detail::LogStep<T>>& segment_logs() const noexcept {
         return omega_;
     }
 
@@ -842,13 +889,13 @@ private:
             // The principal log (w >= 0): the short way for the middle factor; the curve then
             // ends at -zeta_{k+1} for tangents that turn it past pi (the same pose).
             if (mid.real.w < T(0)) mid = -mid;
-            omega_.push_back(w1);
-            omega_.push_back(log(mid));
-            omega_.push_back(w3);
+            omega_.push_back(detail::log_step(w1));
+            omega_.push_back(detail::log_step(log(mid)));
+            omega_.push_back(detail::log_step(w3));
         }
     }
     Track<T> keys_;
-    std::vector<DualQuaternion<T>> omega_;
+    std::vector<detail::LogStep<T>> omega_;
 };
 
 namespace detail {
