@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -137,14 +138,6 @@ template <class T>
     return {a * q.real, a * q.dual + b * q.real};
 }
 
-/// d/dt (r + eps 1/2 p r) = r' + eps 1/2 (p' r + p r').
-template <class T>
-[[nodiscard]] constexpr DualQuaternion<T> rotation_translation_derivative(
-    const Quaternion<T>& r, const Quaternion<T>& r_dot, const Vector3<T>& p,
-    const Vector3<T>& p_dot) noexcept {
-    return {r_dot, T(0.5) * (pure(p_dot) * r + pure(p) * r_dot)};
-}
-
 /// What the derivatives of ScLERP, SEP and KenLERP need of a key pair, independent of t: the log
 /// of X = A* B' (B' = +-B by the shortest-path rule; X renormalized, its defect is about the sum
 /// of the inputs', which may exceed what log() accepts) and the chord p_B - p_A. The real part of
@@ -214,20 +207,24 @@ template <class T>
     return z * k.log_x;
 }
 
-/// dzeta/dt of SEP at its value z: r' = r log Y, p' = the chord.
+/// dzeta/dt of SEP at its value z: r' = r l (l = log Y), p' = the chord, and with
+/// d = 1/2 p r: d' = 1/2 (p' r + p r') = 1/2 p' r + d l (p r l = 2 d l): no translation needed.
 template <class T>
 [[nodiscard]] DualQuaternion<T> seplerp_derivative(const DualQuaternion<T>& z,
                                                    const SegmentRates<T>& k) noexcept {
-    return rotation_translation_derivative(z.real, z.real * k.log_x.real, translation(z), k.chord);
+    const Quaternion<T>& l = k.log_x.real;
+    return {z.real * l, T(0.5) * (pure(k.chord) * z.real) + z.dual * l};
 }
 
-/// dzeta/dt of KenLERP at its value z: the rotation of SEP, p' = (1 - beta) chord + beta R v_X.
+/// dzeta/dt of KenLERP at its value z: the rotation of SEP, p' = (1 - beta) chord + beta R v_X
+/// with 2 log X = omega_X + eps v_X; as for SEP d' = 1/2 p' r + d l, and 1/2 (R v) r = 1/2 r v.
 template <class T>
 [[nodiscard]] DualQuaternion<T> kenlerp_derivative(const DualQuaternion<T>& z,
                                                    const SegmentRates<T>& k, T beta) noexcept {
-    const Vector3<T> screw_velocity = rotate(z.real, T(2) * vector_part(k.log_x.dual));
-    const Vector3<T> p_dot = (T(1) - beta) * k.chord + beta * screw_velocity;
-    return rotation_translation_derivative(z.real, z.real * k.log_x.real, translation(z), p_dot);
+    const Quaternion<T>& l = k.log_x.real;
+    const Quaternion<T> half_pdot_r =
+        (T(0.5) * (T(1) - beta)) * (pure(k.chord) * z.real) + beta * (z.real * k.log_x.dual);
+    return {z.real * l, half_pdot_r + z.dual * l};
 }
 
 }  // namespace detail
@@ -479,51 +476,60 @@ template <class T>
     return {i, (t - times[i]) / dt, T(1) / dt, false};
 }
 
-template <class T>
+template <Interpolator K, class T>
 [[nodiscard]] DualQuaternion<T> track_value(const Track<T>& track, const TrackSpot<T>& s) {
     const DualQuaternion<T>& a = track.poses()[s.i];
     if (s.hold) return a;
     const DualQuaternion<T>& b = track.poses()[s.i + 1];
-    switch (track.options().interpolator) {
-        case Interpolator::seplerp:
-            return seplerp(a, b, s.u);
-        case Interpolator::dlb:
-            return dlb(a, b, s.u);
-        case Interpolator::sclerp:
-            return sclerp(a, b, s.u);
-        case Interpolator::kenlerp:
-            return kenlerp(a, b, s.u, track.options().beta);
+    if constexpr (K == Interpolator::seplerp) {
+        return seplerp(a, b, s.u);
+    } else if constexpr (K == Interpolator::dlb) {
+        return dlb(a, b, s.u);
+    } else if constexpr (K == Interpolator::sclerp) {
+        return sclerp(a, b, s.u);
+    } else {
+        return kenlerp(a, b, s.u, track.options().beta);
     }
-    return a;
 }
 
-template <class T>
+template <Interpolator K, class T>
 [[nodiscard]] PoseVelocity<T> track_velocity(const Track<T>& track, const TrackSpot<T>& s) {
     const DualQuaternion<T>& a = track.poses()[s.i];
     if (s.hold) return {a, DualQuaternion<T>{}};
-    const DualQuaternion<T>& b = track.poses()[s.i + 1];
-    const T beta = track.options().beta;
     PoseVelocity<T> m{};
     // The value by the interpolator itself, the derivative from the interval's rates.
-    switch (track.options().interpolator) {
-        case Interpolator::seplerp:
-            m.pose = seplerp(a, b, s.u);
-            m.derivative = seplerp_derivative(m.pose, track.rates()[s.i]);
-            break;
-        case Interpolator::dlb:
-            m = dlb_velocity(a, b, s.u);
-            break;
-        case Interpolator::sclerp:
-            m.pose = sclerp(a, b, s.u);
-            m.derivative = sclerp_derivative(m.pose, track.rates()[s.i]);
-            break;
-        case Interpolator::kenlerp:
-            m.pose = kenlerp(a, b, s.u, beta);
-            m.derivative = kenlerp_derivative(m.pose, track.rates()[s.i], beta);
-            break;
+    if constexpr (K == Interpolator::dlb) {
+        m = dlb_velocity(a, track.poses()[s.i + 1], s.u);
+    } else {
+        m.pose = track_value<K>(track, s);
+        const SegmentRates<T>& rates = track.rates()[s.i];
+        if constexpr (K == Interpolator::seplerp) {
+            m.derivative = seplerp_derivative(m.pose, rates);
+        } else if constexpr (K == Interpolator::sclerp) {
+            m.derivative = sclerp_derivative(m.pose, rates);
+        } else {
+            m.derivative = kenlerp_derivative(m.pose, rates, track.options().beta);
+        }
     }
     m.derivative = s.inv_dt * m.derivative;  // d/dt = (d/du) / (t_{i+1} - t_i)
     return m;
+}
+
+/// f(std::integral_constant<Interpolator, kind>{}): the interpolator chosen once, outside the
+/// batch loops (the loop body then inlines one interpolator, not a switch over four).
+template <class F>
+decltype(auto) with_interpolator(Interpolator kind, F&& f) {
+    switch (kind) {
+        case Interpolator::dlb:
+            return f(std::integral_constant<Interpolator, Interpolator::dlb>{});
+        case Interpolator::sclerp:
+            return f(std::integral_constant<Interpolator, Interpolator::sclerp>{});
+        case Interpolator::kenlerp:
+            return f(std::integral_constant<Interpolator, Interpolator::kenlerp>{});
+        case Interpolator::seplerp:
+            break;
+    }
+    return f(std::integral_constant<Interpolator, Interpolator::seplerp>{});
 }
 
 }  // namespace detail
@@ -534,7 +540,10 @@ template <class T>
 /// @note NaN t gives a NaN pose (clamp and loop too); never undefined behaviour.
 template <class T>
 [[nodiscard]] DualQuaternion<T> sample(const Track<T>& track, scalar_t<T> t) {
-    return detail::track_value(track, detail::locate(track, T(t), 0, false));
+    const detail::TrackSpot<T> s = detail::locate(track, T(t), 0, false);
+    return detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        return detail::track_value<decltype(kind)::value>(track, s);
+    });
 }
 
 /// @brief The pose at time t and its time derivative (d zeta / dt; body_twist() and
@@ -542,7 +551,10 @@ template <class T>
 /// velocity is the one of the segment that starts there (tracks are C^0 at keys, not C^1).
 template <class T>
 [[nodiscard]] PoseVelocity<T> sample_velocity(const Track<T>& track, scalar_t<T> t) {
-    return detail::track_velocity(track, detail::locate(track, T(t), 0, false));
+    const detail::TrackSpot<T> s = detail::locate(track, T(t), 0, false);
+    return detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        return detail::track_velocity<decltype(kind)::value>(track, s);
+    });
 }
 
 /// @brief sample() at n times into out[0..n). Any order; for sorted (non-decreasing) times the
@@ -550,23 +562,27 @@ template <class T>
 /// @pre times and out point to n elements (out may not alias times).
 template <class T>
 void sample(const Track<T>& track, const T* times, DualQuaternion<T>* out, std::size_t n) {
-    std::size_t hint = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
-        hint = s.hold ? hint : s.i;
-        out[k] = detail::track_value(track, s);
-    }
+    detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        std::size_t hint = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+            hint = s.hold ? hint : s.i;
+            out[k] = detail::track_value<decltype(kind)::value>(track, s);
+        }
+    });
 }
 
 /// @brief sample_velocity() at n times into out[0..n), with the lookup of the batch sample().
 template <class T>
 void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out, std::size_t n) {
-    std::size_t hint = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
-        hint = s.hold ? hint : s.i;
-        out[k] = detail::track_velocity(track, s);
-    }
+    detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        std::size_t hint = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+            hint = s.hold ? hint : s.i;
+            out[k] = detail::track_velocity<decltype(kind)::value>(track, s);
+        }
+    });
 }
 
 // ------------------------------------------------------------- cumulative cubic B-spline
