@@ -701,8 +701,9 @@ template <class T>
     const T u2 = u * u;
     const T u3 = u2 * u;
     const T v = T(1) - u;
-    return {{(T(5) + T(3) * u - T(3) * u2 + u3) / T(6),
-             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) / T(6), u3 / T(6)},
+    const T sixth = T(1) / T(6);  // a product, not three divisions
+    return {{(T(5) + T(3) * u - T(3) * u2 + u3) * sixth,
+             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) * sixth, u3 * sixth},
             {v * v / T(2), (T(1) + T(2) * u - T(2) * u2) / T(2), u2 / T(2)},
             {u - T(1), T(1) - T(2) * u, u}};
 }
