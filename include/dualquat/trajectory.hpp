@@ -53,6 +53,8 @@ struct PoseVelocity {
     DualQuaternion<T> pose;
     DualQuaternion<T> derivative;
 };
+using PoseVelocityf = PoseVelocity<float>;
+using PoseVelocityd = PoseVelocity<double>;
 
 /// @brief A pose with its first and second derivatives.
 template <class T>
@@ -61,6 +63,8 @@ struct PoseAcceleration {
     DualQuaternion<T> first;
     DualQuaternion<T> second;
 };
+using PoseAccelerationf = PoseAcceleration<float>;
+using PoseAccelerationd = PoseAcceleration<double>;
 
 /// @brief The body-frame twist of a motion at a pose, docs/math.md §8.1:
 /// @f[ \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) = \zeta^*\dot\zeta @f]
