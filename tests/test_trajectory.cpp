@@ -962,3 +962,45 @@ TEST_SUITE("trajectory") {
         }
     }
 }
+
+TEST_SUITE("trajectory") {
+    TEST_CASE_TEMPLATE("the interpolating spline matches the 80-digit reference", T, float,
+                       double) {
+        std::size_t count = 0;
+        real& wv = worst_error<T>("trajectory: interpolating spline value vs reference");
+        real& w1 = worst_error<T>("trajectory: interpolating spline first derivative vs reference");
+        real& w2 =
+            worst_error<T>("trajectory: interpolating spline second derivative vs reference");
+        for (const TrajCase& c : traj_cases()) {
+            if (c.prec != prec_name<T>() || c.op != "interpolating") continue;
+            CAPTURE(c.lineno);
+            CAPTURE(c.cat);
+            const std::size_t n = std::size_t(std::stoi(c.in[0]));
+            REQUIRE(c.in.size() == 2 + 9 * n);
+            REQUIRE(c.out.size() == 24);
+            std::vector<T> times;
+            std::vector<DQ<T>> poses;
+            for (std::size_t k = 0; k < n; ++k)
+                times.push_back(reference::parse_exact<T>(c.in[1 + k]));
+            for (std::size_t k = 0; k < n; ++k) poses.push_back(dq_at<T>(c.in, 1 + n + 8 * k));
+            const T t = reference::parse_exact<T>(c.in[1 + 9 * n]);
+            const dq::InterpolatingSpline<T> s = make_interpolating(times, poses);
+            const dq::PoseAcceleration<T> r = dq::sample_acceleration(s, t);
+            const real sg = sign_of(eight(r.pose), eight(c.out, 0));
+            const real scale = scale_of(poses);
+            const Eight e1 = eight(c.out, 8);
+            const Eight e2 = eight(c.out, 16);
+            const real ev = diff(eight(r.pose), eight(c.out, 0), sg, scale);
+            const real ed1 = diff(eight(r.first), e1, sg, std::max(scale, max_abs(e1)));
+            const real ed2 = diff(eight(r.second), e2, sg, std::max(scale, max_abs(e2)));
+            wv = worst(wv, ev);
+            w1 = worst(w1, ed1);
+            w2 = worst(w2, ed2);
+            CHECK(ev <= trajectory_value_tol<T>());
+            CHECK(ed1 <= trajectory_derivative_tol<T>());
+            CHECK(ed2 <= trajectory_derivative_tol<T>());
+            ++count;
+        }
+        CHECK(count >= 20);
+    }
+}
