@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Independent high-precision reference data for the trajectory tests (tests/test_trajectory.cpp).
 
 Run from the repository root (needs mpmath and numpy):
