@@ -32,7 +32,8 @@ set(_dq_example_args_trajectory_character
 find_package(assimp CONFIG QUIET)
 if(assimp_FOUND AND TARGET assimp::assimp)
   add_executable(example_trajectory_character trajectory_character.cpp)
-  target_link_libraries(example_trajectory_character PRIVATE dualquat::dualquat assimp::assimp)
+  target_link_libraries(example_trajectory_character PRIVATE dualquat::dualquat dualquat::warnings
+                                                             assimp::assimp)
   add_test(NAME example.trajectory_character
            COMMAND example_trajectory_character ${_dq_example_args_trajectory_character})
 else()

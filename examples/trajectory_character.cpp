@@ -25,17 +25,19 @@ struct Curve {
     std::vector<double> speed;  // |d tip / dt|
 };
 
+V vec(const aiVector3D& a) { return {double(a.x), double(a.y), double(a.z)}; }
+
 // Position of a key list at time t, linear between keys (what the file's players do).
 V position_at(const aiNodeAnim& ch, double t) {
     const unsigned n = ch.mNumPositionKeys;
     unsigned k = 0;
     while (k + 1 < n && ch.mPositionKeys[k + 1].mTime <= t) ++k;
-    const aiVector3D& a = ch.mPositionKeys[k].mValue;
-    if (k + 1 >= n) return {a.x, a.y, a.z};
-    const aiVector3D& b = ch.mPositionKeys[k + 1].mValue;
+    const V a = vec(ch.mPositionKeys[k].mValue);
+    if (k + 1 >= n) return a;
+    const V b = vec(ch.mPositionKeys[k + 1].mValue);
     const double u = (t - ch.mPositionKeys[k].mTime) /
                      (ch.mPositionKeys[k + 1].mTime - ch.mPositionKeys[k].mTime);
-    return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.z + u * (b.z - a.z)};
+    return a + u * (b - a);
 }
 
 template <class F>
@@ -94,7 +96,8 @@ int main(int argc, char** argv) {
     for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
         const aiQuatKey& key = ch->mRotationKeys[k];
         const dq::Quaterniond r =
-            dq::normalize(dq::Quaterniond{key.mValue.w, key.mValue.x, key.mValue.y, key.mValue.z});
+            dq::normalize(dq::Quaterniond{double(key.mValue.w), double(key.mValue.x),
+                                          double(key.mValue.y), double(key.mValue.z)});
         times.push_back(key.mTime / tps);
         poses.push_back(dq::from_rotation_translation(r, position_at(*ch, key.mTime)));
     }

@@ -84,7 +84,8 @@ using Eight = std::array<real, 8>;
 
 template <class T>
 Eight eight(const DQ<T>& z) {
-    return {z.real.w, z.real.x, z.real.y, z.real.z, z.dual.w, z.dual.x, z.dual.y, z.dual.z};
+    return {real(z.real.w), real(z.real.x), real(z.real.y), real(z.real.z),
+            real(z.dual.w), real(z.dual.x), real(z.dual.y), real(z.dual.z)};
 }
 Eight eight(const std::vector<real>& v, std::size_t i) {
     return {v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5], v[i + 6], v[i + 7]};
@@ -112,7 +113,7 @@ real vec_diff(const dq::Vector3<T>& a, const dq::Vector3<T>& b) {
 }
 template <class T>
 real vec_norm(const dq::Vector3<T>& a) {
-    return std::sqrt(real(a.x) * a.x + real(a.y) * a.y + real(a.z) * a.z);
+    return std::sqrt(real(a.x) * real(a.x) + real(a.y) * real(a.y) + real(a.z) * real(a.z));
 }
 
 // Against the reference, relative to max(1, |t|) (derivatives also to their size): the
@@ -733,8 +734,8 @@ TEST_SUITE("trajectory") {
             const dq::PoseAcceleration<T> z =
                 dq::sample_acceleration(make_spline(T(0), T(1), same, form), T(0.6));
             CHECK(z.pose == approx_pose(c[3], single_op_tol<T>(), translation_norm(c[3])));
-            CHECK(max_abs(eight(z.first)) <= single_op_tol<T>() * scale_of(same));
-            CHECK(max_abs(eight(z.second)) <= single_op_tol<T>() * scale_of(same));
+            CHECK(max_abs(eight(z.first)) <= real(single_op_tol<T>()) * scale_of(same));
+            CHECK(max_abs(eight(z.second)) <= real(single_op_tol<T>()) * scale_of(same));
         }
     }
 
