@@ -319,7 +319,8 @@ struct TrackOptions {
     T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
 };
 
-/// @brief Keyframes: strictly increasing times (any spacing) and unit poses, validated once.
+/// @brief Keyframes: strictly increasing times (any spacing) and unit poses, validated once
+/// (docs/math.md §8.3).
 ///
 /// Made by Track::try_make() only, which checks the data in every build (release too) and says
 /// which element is wrong; a Track therefore always holds valid data and sampling has no
