@@ -353,7 +353,7 @@ TEST_SUITE("trajectory") {
                 for (T u : {T(0), T(0.2), T(0.5), T(0.9)}) {
                     const T dt = times[i + 1] - times[i];
                     const T t = times[i] + u * dt;
-                    const T uu = (t - times[i]) / dt;
+                    const T uu = (t - times[i]) * (T(1) / dt);  // u as documented
                     const DQ<T>& a = track.poses()[i];
                     const DQ<T>& b = track.poses()[i + 1];
                     const real scale = std::max(translation_norm(a), translation_norm(b));

@@ -391,10 +391,15 @@ public:
     [[nodiscard]] const std::vector<detail::SegmentRates<T>>& rates() const noexcept {
         return rates_;
     }
+    /// Per key interval, 1 / (t_{i+1} - t_i): u = (t - t_i) times it (no division a sample).
+    [[nodiscard]] const std::vector<T>& inverse_spacings() const noexcept { return inv_dt_; }
 
 private:
     Track(std::vector<T> times, std::vector<DualQuaternion<T>> poses, TrackOptions<T> options)
         : times_(std::move(times)), poses_(std::move(poses)), options_(options) {
+        for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+            inv_dt_.push_back(T(1) / (times_[i + 1] - times_[i]));
+        }
         if (options_.interpolator != Interpolator::dlb) {
             for (std::size_t i = 0; i + 1 < poses_.size(); ++i) {
                 rates_.push_back(detail::segment_rates(poses_[i], poses_[i + 1]));
@@ -405,6 +410,7 @@ private:
     std::vector<DualQuaternion<T>> poses_;
     TrackOptions<T> options_;
     std::vector<detail::SegmentRates<T>> rates_;
+    std::vector<T> inv_dt_;
 };
 
 namespace detail {
@@ -477,8 +483,8 @@ template <class T>
     }
     const std::size_t i =
         hinted ? find_segment(times, t, std::min(hint, n - 2)) : find_segment(times, t);
-    const T dt = times[i + 1] - times[i];
-    return {i, (t - times[i]) / dt, T(1) / dt, false};
+    const T inv_dt = track.inverse_spacings()[i];
+    return {i, (t - times[i]) * inv_dt, inv_dt, false};
 }
 
 template <Interpolator K, class T>
@@ -541,7 +547,8 @@ decltype(auto) with_interpolator(Interpolator kind, F&& f) {
 
 /// @brief The track's pose at time t: the key interval [t_i, t_{i+1}) by binary search
 /// (O(log n); the last interval is closed), then the track's interpolator at
-/// u = (t - t_i) / (t_{i+1} - t_i); the ends by TrackOptions::ends.
+/// u = (t - t_i) h_i with h_i = 1 / (t_{i+1} - t_i) (inverse_spacings(), formed once); the ends
+/// by TrackOptions::ends.
 /// @note NaN t gives a NaN pose (clamp and loop too); never undefined behaviour.
 template <class T>
 [[nodiscard]] DualQuaternion<T> sample(const Track<T>& track, scalar_t<T> t) {
