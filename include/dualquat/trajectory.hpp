@@ -1,0 +1,971 @@
+#ifndef DUALQUAT_TRAJECTORY_HPP
+#define DUALQUAT_TRAJECTORY_HPP
+
+/// @file
+/// @brief Trajectories: twists, the closed-form time derivatives of the four interpolators,
+/// keyframe tracks, the cumulative cubic B-spline on dual quaternions and an interpolating C^1
+/// spline (docs/math.md §8).
+///
+/// A motion zeta(t) (body to world, x' = R x + p) has the derivative zeta'(t). Its twist:
+/// - body frame: @f$ \zeta^*\dot\zeta = \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) @f$, with
+///   omega_b the angular velocity and v_b the velocity of the body origin, both in body
+///   coordinates;
+/// - world frame: omega = R omega_b and v = R v_b = dp/dt (the velocity of the body origin in world
+///   coordinates, not the spatial twist's velocity of the world origin).
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <dualquat/config.hpp>
+#include <dualquat/conversions.hpp>
+#include <dualquat/dual_quaternion.hpp>
+#include <dualquat/expected.hpp>
+#include <dualquat/interpolation.hpp>
+#include <dualquat/power.hpp>
+#include <dualquat/quaternion.hpp>
+#include <dualquat/screw.hpp>
+#include <dualquat/vector3.hpp>
+
+namespace dualquat {
+
+// ------------------------------------------------------------------------------------ twists
+
+/// @brief The velocity of a rigid motion: angular velocity and the linear velocity of the body
+/// origin, both in one frame (world or body; the function that made it says which).
+template <class T>
+struct Twist {
+    Vector3<T> angular;
+    Vector3<T> linear;
+};
+using Twistf = Twist<float>;
+using Twistd = Twist<double>;
+
+/// @brief A pose and its derivative with respect to the curve parameter (time for tracks and
+/// splines, t for the two-pose interpolators).
+template <class T>
+struct PoseVelocity {
+    DualQuaternion<T> pose;
+    DualQuaternion<T> derivative;
+};
+using PoseVelocityf = PoseVelocity<float>;
+using PoseVelocityd = PoseVelocity<double>;
+
+/// @brief A pose with its first and second derivatives.
+template <class T>
+struct PoseAcceleration {
+    DualQuaternion<T> pose;
+    DualQuaternion<T> first;
+    DualQuaternion<T> second;
+};
+using PoseAccelerationf = PoseAcceleration<float>;
+using PoseAccelerationd = PoseAcceleration<double>;
+
+/// @brief The body-frame twist of a motion at a pose, docs/math.md §10.1:
+/// @f[ \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) = \zeta^*\dot\zeta @f]
+/// (its scalar parts are d/dt of |r|^2 / 2 and of r.d, zero on the unit manifold).
+/// @pre unit_pose unit, derivative tangent to the unit manifold there.
+template <class T>
+[[nodiscard]] constexpr Twist<T> body_twist(const DualQuaternion<T>& unit_pose,
+                                            const DualQuaternion<T>& derivative) noexcept {
+    const DualQuaternion<T> xi = conjugate(unit_pose) * derivative;
+    return {T(2) * vector_part(xi.real), T(2) * vector_part(xi.dual)};
+}
+template <class T>
+[[nodiscard]] constexpr Twist<T> body_twist(const PoseVelocity<T>& m) noexcept {
+    return body_twist(m.pose, m.derivative);
+}
+
+/// @brief A twist in body coordinates expressed in world coordinates: (R omega_b, R v_b).
+template <class T>
+[[nodiscard]] constexpr Twist<T> to_world(const DualQuaternion<T>& unit_pose,
+                                          const Twist<T>& body) noexcept {
+    return {rotate(unit_pose.real, body.angular), rotate(unit_pose.real, body.linear)};
+}
+/// @brief A twist in world coordinates expressed in body coordinates: (R^T omega, R^T v).
+template <class T>
+[[nodiscard]] constexpr Twist<T> to_body(const DualQuaternion<T>& unit_pose,
+                                         const Twist<T>& world) noexcept {
+    const Quaternion<T> ri = conjugate(unit_pose.real);
+    return {rotate(ri, world.angular), rotate(ri, world.linear)};
+}
+
+/// @brief The world-frame twist: the angular velocity and dp/dt, the velocity of the body origin.
+/// @f[ \vec\omega = R\,\vec\omega_b,\qquad \vec v = R\,\vec v_b = \dot{\vec p} @f]
+/// @pre as body_twist().
+template <class T>
+[[nodiscard]] constexpr Twist<T> world_twist(const DualQuaternion<T>& unit_pose,
+                                             const DualQuaternion<T>& derivative) noexcept {
+    return to_world(unit_pose, body_twist(unit_pose, derivative));
+}
+template <class T>
+[[nodiscard]] constexpr Twist<T> world_twist(const PoseVelocity<T>& m) noexcept {
+    return world_twist(m.pose, m.derivative);
+}
+
+/// @brief The derivative of the pose that moves with a body twist:
+/// @f$ \dot\zeta = \zeta\,\tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) @f$.
+template <class T>
+[[nodiscard]] constexpr DualQuaternion<T> derivative_from_body_twist(
+    const DualQuaternion<T>& unit_pose, const Twist<T>& body) noexcept {
+    const Vector3<T> w = T(0.5) * body.angular;
+    const Vector3<T> v = T(0.5) * body.linear;
+    return unit_pose * DualQuaternion<T>{{T(0), w.x, w.y, w.z}, {T(0), v.x, v.y, v.z}};
+}
+
+// ------------------------------------------------------- derivatives of the interpolators
+
+namespace detail {
+
+template <class T>
+[[nodiscard]] constexpr Quaternion<T> pure(const Vector3<T>& v) noexcept {
+    return {T(0), v.x, v.y, v.z};
+}
+
+/// A number for a message: shortest form that shows the value ("nan", "inf", "0.5", "1e-09").
+template <class T>
+[[nodiscard]] std::string format_number(T x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(x));
+    return buf;
+}
+
+/// q (a + eps b) for a dual number a + eps b (it commutes with every dual quaternion).
+template <class T>
+[[nodiscard]] constexpr DualQuaternion<T> times_dual_number(const DualQuaternion<T>& q, T a,
+                                                            T b) noexcept {
+    return {a * q.real, a * q.dual + b * q.real};
+}
+
+/// What the derivatives of ScLERP, SEP and KenLERP need of a key pair, independent of t: the log
+/// of X = A* B' (B' = +-B by the shortest-path rule; X renormalized, its defect is about the sum
+/// of the inputs', which may exceed what log() accepts) and the chord p_B - p_A. The real part of
+/// log X is the log of the relative rotation r_A* r_B' (log() reads only the real part for it).
+/// A Track computes them once per key interval.
+template <class T>
+struct SegmentRates {
+    DualQuaternion<T> log_x;
+    Vector3<T> chord;
+};
+
+template <class T>
+[[nodiscard]] SegmentRates<T> segment_rates(const DualQuaternion<T>& a,
+                                            const DualQuaternion<T>& b) {
+    const T sg = shortest_path_sign(dot(a.real, b.real));
+    return {log(normalize(conjugate(a) * (sg * b))), translation(b) - translation(a)};
+}
+
+/// A log Omega = omega + eps u (pure dual vector) of the splines, with its screw (theta, d, l, m)
+/// so that exp(lambda Omega) = from_screw(lambda theta, lambda d, l, m) (K(13): the power scales
+/// angle and distance and keeps the axis): one sincos and a few products per factor instead of
+/// exp's norm, sincos and series, with the axis found once per step. From log = 1/2 (theta l,
+/// d l + theta m): theta = 2 |omega|, l = omega / |omega|, d = 2 u . l, m = u_perp / |omega|;
+/// omega = 0 is a translation by 2 u. `screw_ok` is false where m is not representable (|omega|
+/// below |u_perp| / max: rotations of 1e-30 rad and less with a translation); those steps use exp.
+template <class T>
+struct LogStep {
+    DualQuaternion<T> log;
+    ScrewParameters<T> screw;
+    bool screw_ok;
+};
+
+template <class T>
+[[nodiscard]] LogStep<T> log_step(const DualQuaternion<T>& log_dq) noexcept {
+    const Vector3<T> w = vector_part(log_dq.real);
+    const Vector3<T> u = vector_part(log_dq.dual);
+    const Vector3<T> zero{T(0), T(0), T(0)};
+    if (w == zero) {
+        if (u == zero) {
+            return {log_dq, {T(0), T(0), {T(0), T(0), T(1)}, zero}, true};
+        }
+        const Direction<T> dir = unit_direction(u);
+        return {log_dq, {T(0), T(2) * dir.length, dir.unit, zero}, true};
+    }
+    const Direction<T> dir = unit_direction(w);
+    const T ul = dot(u, dir.unit);
+    const Vector3<T> m = (u - ul * dir.unit) / dir.length;
+    const bool ok = std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.z);
+    return {log_dq, {T(2) * dir.length, T(2) * ul, dir.unit, m}, ok};
+}
+
+/// exp(lambda Omega) of a LogStep.
+template <class T>
+[[nodiscard]] DualQuaternion<T> exp_step(const LogStep<T>& step, T lambda) {
+    if (!step.screw_ok) {
+        return exp(lambda * step.log);
+    }
+    const ScrewParameters<T>& sp = step.screw;
+    return from_screw(
+        ScrewParameters<T>{lambda * sp.angle, lambda * sp.distance, sp.direction, sp.moment});
+}
+
+/// dzeta/dt of ScLERP at its value z: z log X.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sclerp_derivative(const DualQuaternion<T>& z,
+                                                  const SegmentRates<T>& k) noexcept {
+    return z * k.log_x;
+}
+
+/// dzeta/dt of SEP at its value z: r' = r l (l = log Y), p' = the chord, and with
+/// d = 1/2 p r: d' = 1/2 (p' r + p r') = 1/2 p' r + d l (p r l = 2 d l): no translation needed.
+template <class T>
+[[nodiscard]] DualQuaternion<T> seplerp_derivative(const DualQuaternion<T>& z,
+                                                   const SegmentRates<T>& k) noexcept {
+    const Quaternion<T>& l = k.log_x.real;
+    return {z.real * l, T(0.5) * (pure(k.chord) * z.real) + z.dual * l};
+}
+
+/// dzeta/dt of KenLERP at its value z: the rotation of SEP, p' = (1 - beta) chord + beta R v_X
+/// with 2 log X = omega_X + eps v_X; as for SEP d' = 1/2 p' r + d l, and 1/2 (R v) r = 1/2 r v.
+template <class T>
+[[nodiscard]] DualQuaternion<T> kenlerp_derivative(const DualQuaternion<T>& z,
+                                                   const SegmentRates<T>& k, T beta) noexcept {
+    const Quaternion<T>& l = k.log_x.real;
+    const Quaternion<T> half_pdot_r =
+        (T(0.5) * (T(1) - beta)) * (pure(k.chord) * z.real) + beta * (z.real * k.log_x.dual);
+    return {z.real * l, half_pdot_r + z.dual * l};
+}
+
+}  // namespace detail
+
+/// @brief ScLERP and its derivative in t, docs/math.md §10.2:
+/// @f[ \zeta(t) = A X^t,\quad X = A^* B',\qquad \dot\zeta = \zeta\,\log X @f]
+/// The body twist 2 log X (ScLERP's screw, (theta l, d l + theta m)) does not depend on t.
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> sclerp_velocity(const DualQuaternion<T>& a,
+                                              const DualQuaternion<T>& b, scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "sclerp_velocity: inputs must be unit");
+    const DualQuaternion<T> z = sclerp(a, b, t);
+    return {z, detail::sclerp_derivative(z, detail::segment_rates(a, b))};
+}
+
+/// @brief SEP and its derivative in t, docs/math.md §10.2:
+/// @f[ r(t) = r_A Y^t,\ Y = r_A^* r_B',\quad \dot r = r\,\log Y,\qquad \dot{\vec p} = \vec p_B - \vec p_A,\qquad \dot\zeta = \dot r + \varepsilon\tfrac12(\dot{\vec p}\,r + \vec p\,\dot r) @f]
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> seplerp_velocity(const DualQuaternion<T>& a,
+                                               const DualQuaternion<T>& b, scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "seplerp_velocity: inputs must be unit");
+    const DualQuaternion<T> z = seplerp(a, b, t);
+    return {z, detail::seplerp_derivative(z, detail::segment_rates(a, b))};
+}
+
+/// @brief KenLERP and its derivative in t, docs/math.md §10.2: the rotation of SEP, and
+/// @f[ \dot{\vec p} = (1 - \beta)(\vec p_B - \vec p_A) + \beta\,R(t)\,\vec v_X,\qquad 2\log X = \vec\omega_X + \varepsilon\,\vec v_X @f]
+/// (R(t) v_X is the velocity of ScLERP's body origin; the rotations of the two are equal).
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> kenlerp_velocity(const DualQuaternion<T>& a,
+                                               const DualQuaternion<T>& b, scalar_t<T> t,
+                                               scalar_t<T> beta) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "kenlerp_velocity: inputs must be unit");
+    const DualQuaternion<T> z = kenlerp(a, b, t, beta);
+    return {z, detail::kenlerp_derivative(z, detail::segment_rates(a, b), T(beta))};
+}
+
+/// @brief DLB and its derivative in t, docs/math.md §10.2: with m = (1 - t) A + t B', its dual
+/// norm n = ||m|| and zeta = m / n,
+/// @f[ \dot\zeta = (\dot m - \zeta\,\dot n)\,n^{-1},\quad \dot m = B' - A,\quad \dot n = \frac{r_m\cdot\dot r_m}{|r_m|} + \varepsilon\Big(\frac{\dot r_m\cdot d_m + r_m\cdot\dot d_m}{|r_m|} - \frac{(r_m\cdot d_m)(r_m\cdot\dot r_m)}{|r_m|^3}\Big) @f]
+/// @pre a, b unit.
+template <class T>
+[[nodiscard]] PoseVelocity<T> dlb_velocity(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
+                                           scalar_t<T> t) {
+    DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb_velocity: inputs must be unit");
+    const T tt = t;
+    const DualQuaternion<T> bs = detail::shortest_path_sign(dot(a.real, b.real)) * b;
+    const DualQuaternion<T> m = (T(1) - tt) * a + tt * bs;
+    const DualQuaternion<T> m_dot = bs - a;
+    const DualQuaternion<T> z = dlb(a, b, tt);
+    // n = n0 + eps n1 and its derivative, as dual numbers.
+    const T n0 = norm(m.real);
+    const T inv = T(1) / n0;
+    const T n1 = dot(m.real, m.dual) * inv;
+    const T n0_dot = dot(m.real, m_dot.real) * inv;
+    const T n1_dot = (dot(m_dot.real, m.dual) + dot(m.real, m_dot.dual)) * inv - n1 * n0_dot * inv;
+    // n^-1 = 1 / n0 - eps n1 / n0^2.
+    return {z, detail::times_dual_number(m_dot - detail::times_dual_number(z, n0_dot, n1_dot), inv,
+                                         -n1 * inv * inv)};
+}
+
+// ------------------------------------------------------------------------- keyframe tracks
+
+/// @brief The interpolator between two keys of a Track.
+///
+/// `seplerp` (rotation by SLERP, translation linear, per channel) is what most animation
+/// engines and file formats do (glTF, FBX and Assimp channels, game engines' animation curves):
+/// use it to reproduce their playback. `sclerp` moves along the screw between keys (constant
+/// twist per segment, bi-invariant), `dlb` is the cheap screw-like blend (no transcendental
+/// function; not of constant speed), `kenlerp` blends SEP and ScLERP by TrackOptions::beta.
+enum class Interpolator { seplerp, dlb, sclerp, kenlerp };
+
+/// @brief What a Track does at times before its first key and after its last.
+/// - `clamp`: holds the end key (velocity zero);
+/// - `loop`: repeats with the period t_last - t_first (the last key should equal the first
+///   for a seamless loop; no segment is added from the last key back to the first);
+/// - `extrapolate`: continues the end segment's interpolator past its keys (DLB saturates
+///   there, docs/math.md 5.2: prefer another interpolator to extrapolate).
+enum class TrackEnds { clamp, loop, extrapolate };
+
+template <class T>
+struct TrackOptions {
+    Interpolator interpolator = Interpolator::seplerp;
+    TrackEnds ends = TrackEnds::clamp;
+    T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
+};
+
+/// @brief Keyframes: strictly increasing times (any spacing) and unit poses, validated once
+/// (docs/math.md §10.3).
+///
+/// Made by Track::try_make() only, which checks the data in every build (release too) and says
+/// which element is wrong; a Track therefore always holds valid data and sampling has no
+/// precondition. The poses are stored with their signs aligned (r_i . r_{i+1} >= 0), so the
+/// sampled dual quaternions are continuous across keys (the transforms are those given).
+template <class T>
+class Track {
+public:
+    /// @brief A validated track, or the message that says what is wrong: no keys, as many times
+    /// as poses, finite times, strictly increasing (sorted, no repeated time), finite and unit
+    /// poses (within Tolerance<T>::unit(); normalize() data that drifted), finite beta.
+    [[nodiscard]] static Expected<Track> try_make(std::vector<T> times,
+                                                  std::vector<DualQuaternion<T>> poses,
+                                                  TrackOptions<T> options = {}) {
+        using E = Expected<Track>;
+        if (times.size() != poses.size()) {
+            return E::failure("Track: " + std::to_string(times.size()) + " times but " +
+                              std::to_string(poses.size()) +
+                              " poses; give exactly one time per pose");
+        }
+        if (times.empty()) {
+            return E::failure("Track: no keys; a track needs at least one (time, pose) key");
+        }
+        if (!std::isfinite(options.beta)) {
+            return E::failure("Track: options.beta is " + detail::format_number(options.beta) +
+                              "; the KenLERP blend must be finite");
+        }
+        for (std::size_t i = 0; i < times.size(); ++i) {
+            const std::string at = "[" + std::to_string(i) + "]";
+            if (!std::isfinite(times[i])) {
+                return E::failure("Track: times" + at + " is " + detail::format_number(times[i]) +
+                                  "; key times must be finite");
+            }
+            if (i > 0 && !(times[i] > times[i - 1])) {
+                return E::failure(
+                    "Track: times" + at + " = " + detail::format_number(times[i]) +
+                    (times[i] == times[i - 1] ? " repeats times[" : " is before times[") +
+                    std::to_string(i - 1) + "] = " + detail::format_number(times[i - 1]) +
+                    "; key times must be strictly increasing (" +
+                    (times[i] == times[i - 1] ? "remove the repeated key"
+                                              : "sort the keys by time") +
+                    ")");
+            }
+            const DualQuaternion<T>& z = poses[i];
+            if (!detail::is_finite(z.real) || !detail::is_finite(z.dual)) {
+                return E::failure("Track: poses" + at +
+                                  " has a NaN or infinite component; poses must be finite");
+            }
+            if (!is_unit(z)) {
+                return E::failure("Track: poses" + at +
+                                  " is not a unit dual quaternion (|r|^2 - 1 = " +
+                                  detail::format_number(dot(z.real, z.real) - T(1)) +
+                                  ", r.d = " + detail::format_number(dot(z.real, z.dual)) +
+                                  "); normalize() it, or check that it is a rigid transform");
+            }
+            if (i > 0 && dot(poses[i - 1].real, z.real) < T(0)) {
+                poses[i] = -z;  // the same transform
+            }
+        }
+        return E::success(Track(std::move(times), std::move(poses), options));
+    }
+
+    [[nodiscard]] const std::vector<T>& times() const noexcept { return times_; }
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept { return poses_; }
+    [[nodiscard]] const TrackOptions<T>& options() const noexcept { return options_; }
+    [[nodiscard]] std::size_t size() const noexcept { return times_.size(); }
+    /// Per key interval, what the velocity needs besides the value (empty for DLB).
+    [[nodiscard]] const std::vector<detail::SegmentRates<T>>& rates() const noexcept {
+        return rates_;
+    }
+    /// Per key interval, 1 / (t_{i+1} - t_i): u = (t - t_i) times it (no division a sample).
+    [[nodiscard]] const std::vector<T>& inverse_spacings() const noexcept { return inv_dt_; }
+
+private:
+    Track(std::vector<T> times, std::vector<DualQuaternion<T>> poses, TrackOptions<T> options)
+        : times_(std::move(times)), poses_(std::move(poses)), options_(options) {
+        for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+            inv_dt_.push_back(T(1) / (times_[i + 1] - times_[i]));
+        }
+        if (options_.interpolator != Interpolator::dlb) {
+            for (std::size_t i = 0; i + 1 < poses_.size(); ++i) {
+                rates_.push_back(detail::segment_rates(poses_[i], poses_[i + 1]));
+            }
+        }
+    }
+    std::vector<T> times_;
+    std::vector<DualQuaternion<T>> poses_;
+    TrackOptions<T> options_;
+    std::vector<detail::SegmentRates<T>> rates_;
+    std::vector<T> inv_dt_;
+};
+
+namespace detail {
+
+/// Where a time falls: segment i (keys i, i + 1), its parameter u and 1 / (t_{i+1} - t_i);
+/// `hold` when a clamped end holds key i (velocity zero; t strictly outside the keys).
+template <class T>
+struct TrackSpot {
+    std::size_t i;
+    T u, inv_dt;
+    bool hold;
+};
+
+/// The segment of t (largest i <= n - 2 with times[i] <= t, 0 before the first key) by binary
+/// search: O(log n). NaN t gives some valid segment (and a NaN u).
+template <class T>
+[[nodiscard]] std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
+    const std::size_t last = times.size() - 2;
+    const auto it =
+        std::upper_bound(times.begin() + 1, times.begin() + std::ptrdiff_t(last) + 1, t);
+    return std::size_t(it - times.begin()) - 1;
+}
+
+/// find_segment() starting from a hint (the previous sample's segment): galloping forward, so
+/// sorted times cost O(1) amortized (O(log gap) each); times before the hint search from 0.
+template <class T>
+[[nodiscard]] std::size_t find_segment(const std::vector<T>& times, T t,
+                                       std::size_t hint) noexcept {
+    const std::size_t last = times.size() - 2;
+    if (!(t >= times[hint])) {
+        return find_segment(times, t);
+    }
+    std::size_t lo = hint;  // times[lo] <= t
+    std::size_t step = 1;
+    while (lo + step <= last && times[lo + step] <= t) {
+        lo += step;
+        step *= 2;
+    }
+    const std::size_t hi = std::min(lo + step, last + 1);  // candidates lo .. hi - 1
+    const auto first = times.begin() + std::ptrdiff_t(lo) + 1;
+    const auto it = std::upper_bound(first, times.begin() + std::ptrdiff_t(hi), t);
+    return std::size_t(it - times.begin()) - 1;
+}
+
+template <class T>
+[[nodiscard]] TrackSpot<T> locate(const Track<T>& track, T t, std::size_t hint, bool hinted) {
+    const std::vector<T>& times = track.times();
+    const std::size_t n = times.size();
+    if (n == 1) {
+        return {0, T(0), T(0), true};
+    }
+    const T t0 = times.front();
+    const T t1 = times.back();
+    switch (track.options().ends) {
+        case TrackEnds::clamp:
+            if (t < t0) return {0, T(0), T(0), true};
+            if (t > t1) return {n - 1, T(0), T(0), true};
+            break;
+        case TrackEnds::loop:
+            if (t < t0 || t >= t1) {
+                const T period = t1 - t0;
+                T k = std::fmod(t - t0, period);
+                if (k < T(0)) k += period;
+                t = t0 + k;
+                if (!(t < t1)) t = t0;  // k + period rounded up to the period
+            }
+            break;
+        case TrackEnds::extrapolate:
+            break;
+    }
+    const std::size_t i =
+        hinted ? find_segment(times, t, std::min(hint, n - 2)) : find_segment(times, t);
+    const T inv_dt = track.inverse_spacings()[i];
+    return {i, (t - times[i]) * inv_dt, inv_dt, false};
+}
+
+template <Interpolator K, class T>
+[[nodiscard]] DualQuaternion<T> track_value(const Track<T>& track, const TrackSpot<T>& s) {
+    const DualQuaternion<T>& a = track.poses()[s.i];
+    if (s.hold) return a;
+    const DualQuaternion<T>& b = track.poses()[s.i + 1];
+    if constexpr (K == Interpolator::seplerp) {
+        return seplerp(a, b, s.u);
+    } else if constexpr (K == Interpolator::dlb) {
+        return dlb(a, b, s.u);
+    } else if constexpr (K == Interpolator::sclerp) {
+        return sclerp(a, b, s.u);
+    } else {
+        return kenlerp(a, b, s.u, track.options().beta);
+    }
+}
+
+template <Interpolator K, class T>
+[[nodiscard]] PoseVelocity<T> track_velocity(const Track<T>& track, const TrackSpot<T>& s) {
+    const DualQuaternion<T>& a = track.poses()[s.i];
+    if (s.hold) return {a, DualQuaternion<T>{}};
+    PoseVelocity<T> m{};
+    // The value by the interpolator itself, the derivative from the interval's rates.
+    if constexpr (K == Interpolator::dlb) {
+        m = dlb_velocity(a, track.poses()[s.i + 1], s.u);
+    } else {
+        m.pose = track_value<K>(track, s);
+        const SegmentRates<T>& rates = track.rates()[s.i];
+        if constexpr (K == Interpolator::seplerp) {
+            m.derivative = seplerp_derivative(m.pose, rates);
+        } else if constexpr (K == Interpolator::sclerp) {
+            m.derivative = sclerp_derivative(m.pose, rates);
+        } else {
+            m.derivative = kenlerp_derivative(m.pose, rates, track.options().beta);
+        }
+    }
+    m.derivative = s.inv_dt * m.derivative;  // d/dt = (d/du) / (t_{i+1} - t_i)
+    return m;
+}
+
+/// f(std::integral_constant<Interpolator, kind>{}): the interpolator chosen once, outside the
+/// batch loops (the loop body then inlines one interpolator, not a switch over four).
+template <class F>
+decltype(auto) with_interpolator(Interpolator kind, F&& f) {
+    switch (kind) {
+        case Interpolator::dlb:
+            return f(std::integral_constant<Interpolator, Interpolator::dlb>{});
+        case Interpolator::sclerp:
+            return f(std::integral_constant<Interpolator, Interpolator::sclerp>{});
+        case Interpolator::kenlerp:
+            return f(std::integral_constant<Interpolator, Interpolator::kenlerp>{});
+        case Interpolator::seplerp:
+            break;
+    }
+    return f(std::integral_constant<Interpolator, Interpolator::seplerp>{});
+}
+
+}  // namespace detail
+
+/// @brief The track's pose at time t: the key interval [t_i, t_{i+1}) by binary search
+/// (O(log n); the last interval is closed), then the track's interpolator at
+/// u = (t - t_i) h_i with h_i = 1 / (t_{i+1} - t_i) (inverse_spacings(), formed once); the ends
+/// by TrackOptions::ends.
+/// @note NaN t gives a NaN pose (clamp and loop too); never undefined behaviour.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const Track<T>& track, scalar_t<T> t) {
+    const detail::TrackSpot<T> s = detail::locate(track, T(t), 0, false);
+    return detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        return detail::track_value<decltype(kind)::value>(track, s);
+    });
+}
+
+/// @brief The pose at time t and its time derivative (d zeta / dt; body_twist() and
+/// world_twist() turn it into velocities). Clamped ends have zero velocity. At a key the
+/// velocity is the one of the segment that starts there (tracks are C^0 at keys, not C^1).
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const Track<T>& track, scalar_t<T> t) {
+    const detail::TrackSpot<T> s = detail::locate(track, T(t), 0, false);
+    return detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        return detail::track_velocity<decltype(kind)::value>(track, s);
+    });
+}
+
+/// @brief sample() at n times into out[0..n). Any order; for sorted (non-decreasing) times the
+/// lookup costs O(1) amortized (the search starts from the previous sample's key interval).
+/// @pre times and out point to n elements (out may not alias times).
+template <class T>
+void sample(const Track<T>& track, const T* times, DualQuaternion<T>* out, std::size_t n) {
+    detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        std::size_t hint = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+            hint = s.hold ? hint : s.i;
+            out[k] = detail::track_value<decltype(kind)::value>(track, s);
+        }
+    });
+}
+
+/// @brief sample_velocity() at n times into out[0..n), with the lookup of the batch sample().
+template <class T>
+void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out, std::size_t n) {
+    detail::with_interpolator(track.options().interpolator, [&](auto kind) {
+        std::size_t hint = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+            hint = s.hold ? hint : s.i;
+            out[k] = detail::track_velocity<decltype(kind)::value>(track, s);
+        }
+    });
+}
+
+// ------------------------------------------------------------- cumulative cubic B-spline
+
+/// @brief How a B-spline treats rotation and translation.
+/// - `coupled`: on dual quaternions, the screw-coupled form (Kim, Kim & Shin 1995 on SE(3)):
+///   left- and right-invariant;
+/// - `split`: translation as a cubic B-spline in R^3, rotation as the cumulative B-spline on
+///   S^3 (Basalt's and Sophus' R^3 x SO(3)): left-invariant only (it depends on the body origin).
+enum class SplineForm { coupled, split };
+
+/// @brief A uniform C^2 cumulative cubic B-spline through (near) control poses Q_0..Q_{n-1},
+/// docs/math.md §10.4. Segment i (i = 0..n-4) spans the times [t0 + i dt, t0 + (i+1) dt]:
+/// @f[ \zeta(u) = Q_i\prod_{j=1}^{3}\exp\big(\tilde B_j(u)\,\Omega_{i+j}\big),\qquad \Omega_k = \log(Q_{k-1}^*Q_k) @f]
+/// with the cumulative basis @f$ \tilde B_1 = (5 + 3u - 3u^2 + u^3)/6 @f$,
+/// @f$ \tilde B_2 = (1 + 3u + 3u^2 - 2u^3)/6 @f$, @f$ \tilde B_3 = u^3/6 @f$ (Kim, Kim & Shin,
+/// "A general construction scheme for unit quaternion curves with simple high order
+/// derivatives", SIGGRAPH 1995). It approximates the control poses (it does not pass through
+/// them). Made by try_make() only, which validates the data in every build.
+template <class T>
+class CubicBSpline {
+public:
+    /// @brief A validated spline, or why not: at least 4 control poses, finite t0, finite
+    /// dt > 0, finite and unit poses (within Tolerance<T>::unit()). Signs are aligned
+    /// (r_k . r_{k+1} >= 0) and the logs of consecutive differences computed once here.
+    [[nodiscard]] static Expected<CubicBSpline> try_make(scalar_t<T> t0, scalar_t<T> dt,
+                                                         std::vector<DualQuaternion<T>> controls,
+                                                         SplineForm form = SplineForm::coupled) {
+        using E = Expected<CubicBSpline>;
+        const T start = t0;
+        const T step = dt;
+        if (controls.size() < 4) {
+            return E::failure("CubicBSpline: " + std::to_string(controls.size()) +
+                              " control poses; a cubic B-spline needs at least 4");
+        }
+        if (!std::isfinite(start)) {
+            return E::failure("CubicBSpline: t0 is " + detail::format_number(start) +
+                              "; the start time must be finite");
+        }
+        if (!(step > T(0)) || !std::isfinite(step)) {
+            return E::failure("CubicBSpline: dt is " + detail::format_number(step) +
+                              "; the knot spacing must be finite and positive");
+        }
+        for (std::size_t k = 0; k < controls.size(); ++k) {
+            const std::string at = "controls[" + std::to_string(k) + "]";
+            const DualQuaternion<T>& z = controls[k];
+            if (!detail::is_finite(z.real) || !detail::is_finite(z.dual)) {
+                return E::failure("CubicBSpline: " + at +
+                                  " has a NaN or infinite component; poses must be finite");
+            }
+            if (!is_unit(z)) {
+                return E::failure(
+                    "CubicBSpline: " + at + " is not a unit dual quaternion (|r|^2 - 1 = " +
+                    detail::format_number(dot(z.real, z.real) - T(1)) +
+                    ", r.d = " + detail::format_number(dot(z.real, z.dual)) + "); normalize() it");
+            }
+            if (k > 0 && dot(controls[k - 1].real, z.real) < T(0)) {
+                controls[k] = -z;
+            }
+        }
+        CubicBSpline s(start, step, std::move(controls), form);
+        return E::success(std::move(s));
+    }
+
+    [[nodiscard]] T t0() const noexcept { return t0_; }
+    [[nodiscard]] T dt() const noexcept { return dt_; }
+    [[nodiscard]] SplineForm form() const noexcept { return form_; }
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& controls() const noexcept {
+        return controls_;
+    }
+    /// Number of segments, n - 3; the spline's times are [t0, t0 + segments() dt].
+    [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
+    /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only),
+    /// with their screws.
+    [[nodiscard]] const std::vector<detail::LogStep<T>>& steps() const noexcept { return steps_; }
+    /// The control translations (split form; empty for coupled).
+    [[nodiscard]] const std::vector<Vector3<T>>& translations() const noexcept {
+        return translations_;
+    }
+
+private:
+    CubicBSpline(T t0, T dt, std::vector<DualQuaternion<T>> controls, SplineForm form)
+        : t0_(t0), dt_(dt), form_(form), controls_(std::move(controls)) {
+        for (std::size_t k = 1; k < controls_.size(); ++k) {
+            const DualQuaternion<T>& a = controls_[k - 1];
+            const DualQuaternion<T>& b = controls_[k];
+            if (form_ == SplineForm::coupled) {
+                steps_.push_back(detail::log_step(log(normalize(conjugate(a) * b))));
+            } else {
+                steps_.push_back(
+                    detail::log_step(log(from_rotation(normalize(conjugate(a.real) * b.real)))));
+            }
+        }
+        if (form_ == SplineForm::split) {
+            for (const DualQuaternion<T>& z : controls_) {
+                translations_.push_back(translation(z));
+            }
+        }
+    }
+    T t0_, dt_;
+    SplineForm form_;
+    std::vector<DualQuaternion<T>> controls_;
+    std::vector<detail::LogStep<T>> steps_;
+    std::vector<Vector3<T>> translations_;
+};
+
+namespace detail {
+
+/// The cumulative cubic basis B~_1..3 (u) and its first two derivatives in u.
+template <class T>
+struct CumulativeBasis {
+    T b[3], d1[3], d2[3];
+};
+template <class T>
+[[nodiscard]] constexpr CumulativeBasis<T> cumulative_cubic_basis(T u) noexcept {
+    const T u2 = u * u;
+    const T u3 = u2 * u;
+    const T v = T(1) - u;
+    const T sixth = T(1) / T(6);  // a product, not three divisions
+    return {{(T(5) + T(3) * u - T(3) * u2 + u3) * sixth,
+             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) * sixth, u3 * sixth},
+            {v * v / T(2), (T(1) + T(2) * u - T(2) * u2) / T(2), u2 / T(2)},
+            {u - T(1), T(1) - T(2) * u, u}};
+}
+
+/// Q_i prod exp(B~_j Omega_{i+j}) and its derivatives in u up to Order, by the body-frame
+/// recurrences of Sommer et al. (CVPR 2020), docs/math.md §10.4:
+///   xi_j = A_j* xi_{j-1} A_j + B~'_j Omega_j,
+///   xi'_j = A_j* xi'_{j-1} A_j + B~'_j [A_j* xi_{j-1} A_j, Omega_j] + B~''_j Omega_j,
+///   zeta' = zeta xi, zeta'' = zeta (xi^2 + xi').
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
+                                                     const LogStep<T>* omega,
+                                                     const CumulativeBasis<T>& k) {
+    DualQuaternion<T> z = q0;
+    DualQuaternion<T> xi{};
+    DualQuaternion<T> xi_dot{};
+    for (int j = 0; j < 3; ++j) {
+        const DualQuaternion<T>& w = omega[j].log;
+        const DualQuaternion<T> a = exp_step(omega[j], k.b[j]);
+        z = z * a;
+        if constexpr (Order >= 1) {
+            const DualQuaternion<T> ac = conjugate(a);
+            const DualQuaternion<T> eta = j == 0 ? DualQuaternion<T>{} : ac * xi * a;
+            if constexpr (Order >= 2) {
+                const DualQuaternion<T> moved = j == 0 ? DualQuaternion<T>{} : ac * xi_dot * a;
+                xi_dot = moved + k.d1[j] * (eta * w - w * eta) + k.d2[j] * w;
+            }
+            xi = eta + k.d1[j] * w;
+        }
+    }
+    PoseAcceleration<T> r{z, {}, {}};
+    if constexpr (Order >= 1) r.first = z * xi;
+    if constexpr (Order >= 2) r.second = z * (xi * xi + xi_dot);
+    return r;
+}
+
+/// Segment i at u, derivatives in time (d/dt = (d/du) / dt).
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
+    const CumulativeBasis<T> k = cumulative_cubic_basis(u);
+    const T inv_dt = T(1) / s.dt();
+    const LogStep<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
+    if (s.form() == SplineForm::coupled) {
+        PoseAcceleration<T> r = cumulative_product<Order>(s.controls()[i], omega, k);
+        r.first = inv_dt * r.first;
+        r.second = (inv_dt * inv_dt) * r.second;
+        return r;
+    }
+    // Split: the rotation by the same product on rotations (dual parts zero), the translation
+    // p = p_i + sum B~_j (p_{i+j} - p_{i+j-1}); then zeta = r + eps 1/2 p r and its derivatives.
+    const PoseAcceleration<T> rot =
+        cumulative_product<Order>(from_rotation(s.controls()[i].real), omega, k);
+    const Vector3<T>* p = s.translations().data() + i;
+    Vector3<T> pos = p[0];
+    Vector3<T> vel{T(0), T(0), T(0)};
+    Vector3<T> acc{T(0), T(0), T(0)};
+    for (std::size_t j = 0; j < 3; ++j) {
+        const Vector3<T> dp = p[j + 1] - p[j];
+        pos = pos + k.b[j] * dp;
+        vel = vel + k.d1[j] * dp;
+        acc = acc + k.d2[j] * dp;
+    }
+    const Quaternion<T>& r = rot.pose.real;
+    const Quaternion<T> r1 = inv_dt * rot.first.real;
+    const Quaternion<T> r2 = (inv_dt * inv_dt) * rot.second.real;
+    vel = inv_dt * vel;
+    acc = (inv_dt * inv_dt) * acc;
+    const Quaternion<T> P = pure(pos);
+    const Quaternion<T> V = pure(vel);
+    return {{r, T(0.5) * (P * r)},
+            {r1, T(0.5) * (V * r + P * r1)},
+            {r2, T(0.5) * (pure(acc) * r + T(2) * (V * r1) + P * r2)}};
+}
+
+/// The segment of t and its parameter: i = floor((t - t0) / dt) within [0, segments - 1],
+/// u = (t - t0) / dt - i (outside [0, 1] beyond the ends: the end polynomials continue).
+/// NaN t gives segment 0 and a NaN u.
+template <class T>
+[[nodiscard]] std::pair<std::size_t, T> bspline_locate(const CubicBSpline<T>& s, T t) noexcept {
+    const T x = (t - s.t0()) / s.dt();
+    T f = std::floor(x);
+    const T last = T(s.segments() - 1);
+    if (!(f >= T(0))) f = T(0);
+    if (f > last) f = last;
+    return {static_cast<std::size_t>(f), x - f};
+}
+
+}  // namespace detail
+
+/// @brief Segment `segment` at parameter u with the first and second time derivatives.
+/// @pre segment < spline.segments() (checked; with checks off it is clamped).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_segment(const CubicBSpline<T>& spline, std::size_t segment,
+                                                 scalar_t<T> u) {
+    DUALQUAT_ASSERT(segment < spline.segments(), "sample_segment: no such segment");
+    return detail::bspline_segment<2>(spline, std::min(segment, spline.segments() - 1), T(u));
+}
+
+/// @brief The spline's pose at time t (outside [t0, t0 + segments dt] the end segments'
+/// polynomials continue). NaN t gives NaN.
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const CubicBSpline<T>& spline, scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    return detail::bspline_segment<0>(spline, i, u).pose;
+}
+
+/// @brief The pose and its time derivative (O(k) recurrence; body_twist() for velocities).
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const CubicBSpline<T>& spline, scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    const PoseAcceleration<T> r = detail::bspline_segment<1>(spline, i, u);
+    return {r.pose, r.first};
+}
+
+/// @brief The pose with its first and second time derivatives (C^2 across segments).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_acceleration(const CubicBSpline<T>& spline,
+                                                      scalar_t<T> t) {
+    const auto [i, u] = detail::bspline_locate(spline, T(t));
+    return detail::bspline_segment<2>(spline, i, u);
+}
+
+// -------------------------------------------------- interpolating C^1 spline (cumulative Hermite)
+
+namespace detail {
+
+/// The cumulative cubic Bernstein basis (Kim, Kim & Shin 1995, the Hermite/Bezier form):
+/// 1 - (1 - u)^3, 3u^2 - 2u^3, u^3, with derivatives in u.
+template <class T>
+[[nodiscard]] constexpr CumulativeBasis<T> cumulative_bernstein_basis(T u) noexcept {
+    const T v = T(1) - u;
+    const T u2 = u * u;
+    return {{T(1) - v * v * v, T(3) * u2 - T(2) * u2 * u, u2 * u},
+            {T(3) * v * v, T(6) * u * v, T(3) * u2},
+            {T(-6) * v, T(6) - T(12) * u, T(6) * u}};
+}
+
+}  // namespace detail
+
+/// @brief A C^1 spline through every key (t_i, zeta_i), any spacing: on each interval the
+/// cumulative cubic Hermite curve of Kim, Kim & Shin (1995) on dual quaternions, with body
+/// velocities at the keys from the neighbours (docs/math.md §10.5):
+/// @f[ \zeta(u) = \zeta_i\,e^{\tilde\beta_1(u)\,\omega_1}e^{\tilde\beta_2(u)\,\omega_2}e^{\tilde\beta_3(u)\,\omega_3},\quad \omega_1 = \tfrac{h_i}{3}\xi_i,\ \omega_3 = \tfrac{h_i}{3}\xi_{i+1},\ \omega_2 = \log\big(e^{-\omega_1}\zeta_i^*\zeta_{i+1}e^{-\omega_3}\big) @f]
+/// @f[ \xi_i = \frac{h_i\,\ell_{i-1} + h_{i-1}\,\ell_i}{h_{i-1} + h_i},\qquad \ell_k = \frac{\log(\zeta_k^*\zeta_{k+1})}{h_k} @f]
+/// (xi = zeta* zeta', half the body twist; one-sided at the end keys). It passes through every
+/// key, its body velocity at key i is 2 xi_i from both sides (C^1; not C^2), it is bi-invariant,
+/// and keys on one screw at a uniform rate give ScLERP exactly. Outside the keys' times the end
+/// intervals' curves continue. Made by try_make() only.
+template <class T>
+class InterpolatingSpline {
+public:
+    /// @brief A validated spline, or why not: the checks of Track::try_make (at least one key,
+    /// one time per pose, finite strictly increasing times, finite unit poses).
+    [[nodiscard]] static Expected<InterpolatingSpline> try_make(
+        std::vector<T> times, std::vector<DualQuaternion<T>> poses) {
+        Expected<Track<T>> track = Track<T>::try_make(std::move(times), std::move(poses));
+        if (!track) {
+            std::string message = track.error();
+            message.replace(0, 5, "InterpolatingSpline");  // "Track" -> the type the caller made
+            return Expected<InterpolatingSpline>::failure(std::move(message));
+        }
+        return Expected<InterpolatingSpline>::success(
+            InterpolatingSpline(std::move(track).value()));
+    }
+
+    [[nodiscard]] const std::vector<T>& times() const noexcept { return keys_.times(); }
+    /// The keys, signs aligned (r_i . r_{i+1} >= 0).
+    [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept {
+        return keys_.poses();
+    }
+    /// omega_1, omega_2, omega_3 of interval i at [3 i .. 3 i + 2] (u units).
+    [[nodiscard]] const std::vector<detail::LogStep<T>>& segment_logs() const noexcept {
+        return omega_;
+    }
+
+private:
+    explicit InterpolatingSpline(Track<T> keys) : keys_(std::move(keys)) {
+        const std::vector<T>& t = keys_.times();
+        const std::vector<DualQuaternion<T>>& z = keys_.poses();
+        const std::size_t n = t.size();
+        if (n < 2) return;
+        std::vector<DualQuaternion<T>> rate(n - 1);  // l_k
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            rate[k] = (T(1) / (t[k + 1] - t[k])) * log(normalize(conjugate(z[k]) * z[k + 1]));
+        }
+        std::vector<DualQuaternion<T>> xi(n);
+        xi[0] = rate[0];
+        xi[n - 1] = rate[n - 2];
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+            const T h0 = t[k] - t[k - 1];
+            const T h1 = t[k + 1] - t[k];
+            xi[k] = (T(1) / (h0 + h1)) * (h1 * rate[k - 1] + h0 * rate[k]);
+        }
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const T h = t[k + 1] - t[k];
+            const DualQuaternion<T> w1 = (h / T(3)) * xi[k];
+            const DualQuaternion<T> w3 = (h / T(3)) * xi[k + 1];
+            DualQuaternion<T> mid =
+                normalize(exp(T(-1) * w1) * conjugate(z[k]) * z[k + 1] * exp(T(-1) * w3));
+            // The principal log (w >= 0): the short way for the middle factor; the curve then
+            // ends at -zeta_{k+1} for tangents that turn it past pi (the same pose).
+            if (mid.real.w < T(0)) mid = -mid;
+            omega_.push_back(detail::log_step(w1));
+            omega_.push_back(detail::log_step(log(mid)));
+            omega_.push_back(detail::log_step(w3));
+        }
+    }
+    Track<T> keys_;
+    std::vector<detail::LogStep<T>> omega_;
+};
+
+namespace detail {
+
+template <int Order, class T>
+[[nodiscard]] PoseAcceleration<T> interpolating_eval(const InterpolatingSpline<T>& s, T t) {
+    const std::vector<T>& times = s.times();
+    if (times.size() == 1) {
+        return {s.poses()[0], {}, {}};
+    }
+    const std::size_t i = find_segment(times, t);
+    const T h = times[i + 1] - times[i];
+    const T inv_h = T(1) / h;
+    PoseAcceleration<T> r =
+        cumulative_product<Order>(s.poses()[i], s.segment_logs().data() + 3 * i,
+                                  cumulative_bernstein_basis((t - times[i]) / h));
+    r.first = inv_h * r.first;
+    r.second = (inv_h * inv_h) * r.second;
+    return r;
+}
+
+}  // namespace detail
+
+/// @brief The interpolating spline at time t (interval by binary search, O(log n)).
+template <class T>
+[[nodiscard]] DualQuaternion<T> sample(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
+    return detail::interpolating_eval<0>(spline, T(t)).pose;
+}
+/// @brief The pose and its time derivative.
+template <class T>
+[[nodiscard]] PoseVelocity<T> sample_velocity(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
+    const PoseAcceleration<T> r = detail::interpolating_eval<1>(spline, T(t));
+    return {r.pose, r.first};
+}
+/// @brief The pose with its first and second time derivatives (the second jumps at keys).
+template <class T>
+[[nodiscard]] PoseAcceleration<T> sample_acceleration(const InterpolatingSpline<T>& spline,
+                                                      scalar_t<T> t) {
+    return detail::interpolating_eval<2>(spline, T(t));
+}
+
+}  // namespace dualquat
+
+#endif  // DUALQUAT_TRAJECTORY_HPP
