@@ -36,6 +36,7 @@ namespace dualquat_fuzz {
     ((cond) ? static_cast<void>(0) \
             : ::dualquat_fuzz::precondition_failed(#cond, msg, __FILE__, __LINE__))
 
+#include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
 #include <dualquat/glm.hpp>
 
@@ -390,6 +391,62 @@ void matrix_with_scale_and_shear(const Checker<T>& c, const dq::DualQuaternion<T
     c.check_pose(dq::from_matrix(ms), x, "from_matrix(R S) = R (scale and shear dropped)", 4);
 }
 
+/// The extremes of valid input (issue "Reliability, round 2", items 3-8): huge exponents and t,
+/// a subnormal vector part next to a full turn, exact-pi pairs through the batch functions,
+/// uniformly scaled matrices, extrapolation far outside [0, 1].
+template <class T>
+void extremes(const Checker<T>& c) {
+    const Decoded& x = c.in;
+    const int k = static_cast<int>((x.e1 + 1) * 1000 + (x.e2 + 1) * 7);  // >= 0
+    constexpr int max_e = std::numeric_limits<T>::max_exponent;
+    // Huge exponents: a pure translation raised to E is the translation times E, exactly.
+    const T huge = std::ldexp(T(1), 8 + k % (max_e - 16));
+    const dq::Vector3<T> unit_t = {T(1), T(-0.5), T(0.25)};
+    const dq::DualQuaternion<T> tr = dq::from_translation(unit_t);
+    const dq::DualQuaternion<T> id = dq::DualQuaternion<T>::identity();
+    const dq::DualQuaternion<T> want = dq::from_translation(huge * unit_t);
+    if (!(dq::pow(tr, huge) == want) || !(dq::sclerp(id, tr, huge) == want) ||
+        !(dq::seplerp(id, tr, huge) == want) || !(dq::pow(id, huge) == id)) {
+        c.fail_with("pow / sclerp / seplerp of a translation at a huge exponent is exact", 1, 0);
+    }
+    // Next to a full turn with a subnormal vector part, about a: finite results.
+    const dq::Vector3<T> v = dq::vector_part(c.a.real);
+    const T n = dq::norm(v);
+    const T tiny = std::numeric_limits<T>::denorm_min() * T(1 + k % 1000);
+    const dq::Vector3<T> axis = n > T(0.1) ? (T(1) / n) * v : dq::Vector3<T>{T(0), T(0), T(1)};
+    const dq::DualQuaternion<T> z = {{T(-1), tiny * axis.x, tiny * axis.y, tiny * axis.z},
+                                     {T(0), T(0), T(0), T(0)}};
+    const dq::DualQuaternion<T> l = dq::log(z);
+    if (!all_finite(dq::pow(z, c.t)) || !all_finite(l) || !all_finite(dq::exp(l))) {
+        c.fail_with("pow, log, exp next to a full turn with a subnormal vector part are finite", 1,
+                    0);
+    }
+    // The batch functions give the scalar function's results for the pair (exact pi in mode 7)
+    // at every position of a block.
+    dq::DualQuaternion<T> as[7], bs[7], out[7];
+    for (int i = 0; i < 7; ++i) as[i] = c.a, bs[i] = c.b;
+    dq::batch::sclerp(as, bs, c.t, out, 7);
+    const dq::DualQuaternion<T> s = dq::sclerp(c.a, c.b, c.t);
+    for (int i = 0; i < 7; ++i) {
+        c.check_element(out[i], s, "batch::sclerp == sclerp (exact-pi pairs included)");
+    }
+    dq::batch::dlb(as, bs, c.t, out, 7);
+    const dq::DualQuaternion<T> d = dq::dlb(c.a, c.b, c.t);
+    for (int i = 0; i < 7; ++i) {
+        c.check_element(out[i], d, "batch::dlb == dlb (exact-pi pairs included)");
+    }
+    // A uniformly scaled rigid matrix gives the rotation back, for any representable scale.
+    std::array<T, 16> m = dq::to_matrix(c.a);
+    const int e = k % (2 * max_e - 16) - (max_e - 8);
+    for (const std::size_t i : {0u, 1u, 2u, 4u, 5u, 6u, 8u, 9u, 10u}) m[i] = std::ldexp(m[i], e);
+    c.check_pose(dq::from_matrix(m), c.a, "from_matrix of a uniformly scaled rotation", 4);
+    // Extrapolation far outside [0, 1] keeps the result unit.
+    const T far = T(1 + k % 1000) * T(37);
+    c.check_unit_sclerp(dq::sclerp(c.a, c.b, far), "sclerp extrapolated (t up to 3.7e4) is unit");
+    const dq::Quaternion<T> q = dq::slerp(c.a.real, c.a.real, far);
+    c.check(std::fabs(real(dq::dot(q, q)) - 1), unit_tol<T>(), "slerp(r, r, t) for huge t is unit");
+}
+
 template <class T>
 void run(const Decoded& in) {
     Checker<T> c{
@@ -405,6 +462,7 @@ void run(const Decoded& in) {
     // from far poses near the origin (a no-op to rounding otherwise).
     algebra_and_conversions(c, dq::normalize(dq::sclerp(c.a, c.b, c.t)));
     matrix_with_scale_and_shear(c, c.a);
+    extremes(c);
 }
 
 }  // namespace

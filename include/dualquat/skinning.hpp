@@ -443,7 +443,9 @@ DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
 }
 
 #if DUALQUAT_SIMD
+/// @cond INTERNAL
 #define DUALQUAT_SKIN_LANES 1
+/// @endcond
 /// The poses of four vertices' bones in lanes: lane l of z[c] is component c of pose(l): two
 /// 4x4 transpositions.
 template <class PoseOf>
@@ -642,7 +644,8 @@ void skin_dq(const DualQuaternion<T>* palette, const Influences<I, T>& influence
 /// is skin_dq() to rounding (S is I only to rounding: W (1 / W)); a vertex on one bone gets
 /// Q_j (S_j x) without any blend rounding.
 /// @param rigid the Q_j, unit; @param scale_shear the S_j (column-major 3x3), det > 0.
-/// @param influences, in, out, bones, n as for skin_dq().
+/// @param influences as for skin_dq(). @param in as for skin_dq().
+/// @param out as for skin_dq(). @param bones as for skin_dq(). @param n as for skin_dq().
 /// @pre as skin_dq(); the blended S has det > 0 (true when every S_j is symmetric positive
 /// definite, as decompose_bone() makes them: a positive combination of such matrices is one).
 template <class T, class I>

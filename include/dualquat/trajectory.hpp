@@ -40,31 +40,33 @@ namespace dualquat {
 /// origin, both in one frame (world or body; the function that made it says which).
 template <class T>
 struct Twist {
-    Vector3<T> angular;
-    Vector3<T> linear;
+    Vector3<T> angular;  ///< angular velocity, rad per unit of the curve parameter
+    Vector3<T> linear;   ///< velocity of the body origin
 };
-using Twistf = Twist<float>;
-using Twistd = Twist<double>;
+using Twistf = Twist<float>;   ///< Twist in float
+using Twistd = Twist<double>;  ///< Twist in double
 
 /// @brief A pose and its derivative with respect to the curve parameter (time for tracks and
 /// splines, t for the two-pose interpolators).
 template <class T>
 struct PoseVelocity {
-    DualQuaternion<T> pose;
-    DualQuaternion<T> derivative;
+    DualQuaternion<T> pose;        ///< the pose
+    DualQuaternion<T> derivative;  ///< its derivative
 };
-using PoseVelocityf = PoseVelocity<float>;
-using PoseVelocityd = PoseVelocity<double>;
+using PoseVelocityf = PoseVelocity<float>;   ///< PoseVelocity in float
+using PoseVelocityd = PoseVelocity<double>;  ///< PoseVelocity in double
 
 /// @brief A pose with its first and second derivatives.
 template <class T>
 struct PoseAcceleration {
-    DualQuaternion<T> pose;
-    DualQuaternion<T> first;
-    DualQuaternion<T> second;
+    DualQuaternion<T> pose;    ///< the pose
+    DualQuaternion<T> first;   ///< its first derivative
+    DualQuaternion<T> second;  ///< its second derivative
 };
-using PoseAccelerationf = PoseAcceleration<float>;
-using PoseAccelerationd = PoseAcceleration<double>;
+using PoseAccelerationf = PoseAcceleration<float>;   ///< PoseAcceleration in float
+using PoseAccelerationd = PoseAcceleration<double>;  ///< PoseAcceleration in double
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The body-frame twist of a motion at a pose, docs/math.md §10.1:
 /// @f[ \tfrac12(\vec\omega_b + \varepsilon\,\vec v_b) = \zeta^*\dot\zeta @f]
@@ -76,6 +78,7 @@ template <class T>
     const DualQuaternion<T> xi = conjugate(unit_pose) * derivative;
     return {T(2) * vector_part(xi.real), T(2) * vector_part(xi.dual)};
 }
+/// body_twist() of a pose and its derivative held together.
 template <class T>
 [[nodiscard]] constexpr Twist<T> body_twist(const PoseVelocity<T>& m) noexcept {
     return body_twist(m.pose, m.derivative);
@@ -103,6 +106,7 @@ template <class T>
                                              const DualQuaternion<T>& derivative) noexcept {
     return to_world(unit_pose, body_twist(unit_pose, derivative));
 }
+/// world_twist() of a pose and its derivative held together.
 template <class T>
 [[nodiscard]] constexpr Twist<T> world_twist(const PoseVelocity<T>& m) noexcept {
     return world_twist(m.pose, m.derivative);
@@ -120,7 +124,10 @@ template <class T>
 
 // ------------------------------------------------------- derivatives of the interpolators
 
+}  // namespace DUALQUAT_ABI
+
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 template <class T>
 [[nodiscard]] constexpr Quaternion<T> pure(const Vector3<T>& v) noexcept {
@@ -156,7 +163,7 @@ struct SegmentRates {
 template <class T>
 [[nodiscard]] SegmentRates<T> segment_rates(const DualQuaternion<T>& a,
                                             const DualQuaternion<T>& b) {
-    const T sg = shortest_path_sign(dot(a.real, b.real));
+    const T sg = dot(a.real, b.real) < T(0) ? T(-1) : T(1);  // the sign rule of interpolation.hpp
     return {log(normalize(conjugate(a) * (sg * b))), translation(b) - translation(a)};
 }
 
@@ -189,7 +196,9 @@ template <class T>
     const Direction<T> dir = unit_direction(w);
     const T ul = dot(u, dir.unit);
     const Vector3<T> m = (u - ul * dir.unit) / dir.length;
-    const bool ok = std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.z);
+    const bool ok = ::dualquat::detail::math::isfinite(m.x) &&
+                    ::dualquat::detail::math::isfinite(m.y) &&
+                    ::dualquat::detail::math::isfinite(m.z);
     return {log_dq, {T(2) * dir.length, T(2) * ul, dir.unit, m}, ok};
 }
 
@@ -231,7 +240,10 @@ template <class T>
     return {z.real * l, half_pdot_r + z.dual * l};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief ScLERP and its derivative in t, docs/math.md §10.2:
 /// @f[ \zeta(t) = A X^t,\quad X = A^* B',\qquad \dot\zeta = \zeta\,\log X @f]
@@ -278,7 +290,7 @@ template <class T>
                                            scalar_t<T> t) {
     DUALQUAT_ASSERT(is_unit(a) && is_unit(b), "dlb_velocity: inputs must be unit");
     const T tt = t;
-    const DualQuaternion<T> bs = detail::shortest_path_sign(dot(a.real, b.real)) * b;
+    const DualQuaternion<T> bs = (dot(a.real, b.real) < T(0) ? T(-1) : T(1)) * b;
     const DualQuaternion<T> m = (T(1) - tt) * a + tt * bs;
     const DualQuaternion<T> m_dot = bs - a;
     const DualQuaternion<T> z = dlb(a, b, tt);
@@ -294,6 +306,8 @@ template <class T>
 }
 
 // ------------------------------------------------------------------------- keyframe tracks
+
+}  // namespace DUALQUAT_ABI
 
 /// @brief The interpolator between two keys of a Track.
 ///
@@ -312,10 +326,11 @@ enum class Interpolator { seplerp, dlb, sclerp, kenlerp };
 ///   there, docs/math.md 5.2: prefer another interpolator to extrapolate).
 enum class TrackEnds { clamp, loop, extrapolate };
 
+/// How a Track samples between and beyond its keys.
 template <class T>
 struct TrackOptions {
-    Interpolator interpolator = Interpolator::seplerp;
-    TrackEnds ends = TrackEnds::clamp;
+    Interpolator interpolator = Interpolator::seplerp;  ///< between keys
+    TrackEnds ends = TrackEnds::clamp;                  ///< before the first, after the last
     T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
 };
 
@@ -344,24 +359,25 @@ public:
         if (times.empty()) {
             return E::failure("Track: no keys; a track needs at least one (time, pose) key");
         }
-        if (!std::isfinite(options.beta)) {
+        if (!::dualquat::detail::math::isfinite(options.beta)) {
             return E::failure("Track: options.beta is " + detail::format_number(options.beta) +
                               "; the KenLERP blend must be finite");
         }
         for (std::size_t i = 0; i < times.size(); ++i) {
             const std::string at = "[" + std::to_string(i) + "]";
-            if (!std::isfinite(times[i])) {
+            if (!::dualquat::detail::math::isfinite(times[i])) {
                 return E::failure("Track: times" + at + " is " + detail::format_number(times[i]) +
                                   "; key times must be finite");
             }
             if (i > 0 && !(times[i] > times[i - 1])) {
                 return E::failure(
                     "Track: times" + at + " = " + detail::format_number(times[i]) +
-                    (times[i] == times[i - 1] ? " repeats times[" : " is before times[") +
+                    (::dualquat::detail::equal(times[i], times[i - 1]) ? " repeats times["
+                                                                       : " is before times[") +
                     std::to_string(i - 1) + "] = " + detail::format_number(times[i - 1]) +
                     "; key times must be strictly increasing (" +
-                    (times[i] == times[i - 1] ? "remove the repeated key"
-                                              : "sort the keys by time") +
+                    (::dualquat::detail::equal(times[i], times[i - 1]) ? "remove the repeated key"
+                                                                       : "sort the keys by time") +
                     ")");
             }
             const DualQuaternion<T>& z = poses[i];
@@ -383,9 +399,13 @@ public:
         return E::success(Track(std::move(times), std::move(poses), options));
     }
 
+    /// The key times, strictly increasing.
     [[nodiscard]] const std::vector<T>& times() const noexcept { return times_; }
+    /// The key poses (signs aligned with their predecessors).
     [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept { return poses_; }
+    /// The options given to try_make().
     [[nodiscard]] const TrackOptions<T>& options() const noexcept { return options_; }
+    /// The number of keys.
     [[nodiscard]] std::size_t size() const noexcept { return times_.size(); }
     /// Per key interval, what the velocity needs besides the value (empty for DLB).
     [[nodiscard]] const std::vector<detail::SegmentRates<T>>& rates() const noexcept {
@@ -414,6 +434,7 @@ private:
 };
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 /// Where a time falls: segment i (keys i, i + 1), its parameter u and 1 / (t_{i+1} - t_i);
 /// `hold` when a clamped end holds key i (velocity zero; t strictly outside the keys).
@@ -472,7 +493,7 @@ template <class T>
         case TrackEnds::loop:
             if (t < t0 || t >= t1) {
                 const T period = t1 - t0;
-                T k = std::fmod(t - t0, period);
+                T k = ::dualquat::detail::math::fmod(t - t0, period);
                 if (k < T(0)) k += period;
                 t = t0 + k;
                 if (!(t < t1)) t = t0;  // k + period rounded up to the period
@@ -543,7 +564,10 @@ decltype(auto) with_interpolator(Interpolator kind, F&& f) {
     return f(std::integral_constant<Interpolator, Interpolator::seplerp>{});
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The track's pose at time t: the key interval [t_i, t_{i+1}) by binary search
 /// (O(log n); the last interval is closed), then the track's interpolator at
@@ -599,6 +623,8 @@ void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out
 
 // ------------------------------------------------------------- cumulative cubic B-spline
 
+}  // namespace DUALQUAT_ABI
+
 /// @brief How a B-spline treats rotation and translation.
 /// - `coupled`: on dual quaternions, the screw-coupled form (Kim, Kim & Shin 1995 on SE(3)):
 ///   left- and right-invariant;
@@ -630,11 +656,11 @@ public:
             return E::failure("CubicBSpline: " + std::to_string(controls.size()) +
                               " control poses; a cubic B-spline needs at least 4");
         }
-        if (!std::isfinite(start)) {
+        if (!::dualquat::detail::math::isfinite(start)) {
             return E::failure("CubicBSpline: t0 is " + detail::format_number(start) +
                               "; the start time must be finite");
         }
-        if (!(step > T(0)) || !std::isfinite(step)) {
+        if (!(step > T(0)) || !::dualquat::detail::math::isfinite(step)) {
             return E::failure("CubicBSpline: dt is " + detail::format_number(step) +
                               "; the knot spacing must be finite and positive");
         }
@@ -659,9 +685,13 @@ public:
         return E::success(std::move(s));
     }
 
+    /// The time of the first knot.
     [[nodiscard]] T t0() const noexcept { return t0_; }
+    /// The knot spacing.
     [[nodiscard]] T dt() const noexcept { return dt_; }
+    /// Coupled or split.
     [[nodiscard]] SplineForm form() const noexcept { return form_; }
+    /// The control poses (signs aligned).
     [[nodiscard]] const std::vector<DualQuaternion<T>>& controls() const noexcept {
         return controls_;
     }
@@ -702,6 +732,7 @@ private:
 };
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 /// The cumulative cubic basis B~_1..3 (u) and its first two derivatives in u.
 template <class T>
@@ -803,7 +834,10 @@ template <class T>
     return {static_cast<std::size_t>(f), x - f};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief Segment `segment` at parameter u with the first and second time derivatives.
 /// @pre segment < spline.segments() (checked; with checks off it is clamped).
@@ -840,7 +874,10 @@ template <class T>
 
 // -------------------------------------------------- interpolating C^1 spline (cumulative Hermite)
 
+}  // namespace DUALQUAT_ABI
+
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 /// The cumulative cubic Bernstein basis (Kim, Kim & Shin 1995, the Hermite/Bezier form):
 /// 1 - (1 - u)^3, 3u^2 - 2u^3, u^3, with derivatives in u.
@@ -853,6 +890,7 @@ template <class T>
             {T(-6) * v, T(6) - T(12) * u, T(6) * u}};
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
 
 /// @brief A C^1 spline through every key (t_i, zeta_i), any spacing: on each interval the
@@ -881,6 +919,7 @@ public:
             InterpolatingSpline(std::move(track).value()));
     }
 
+    /// The key times.
     [[nodiscard]] const std::vector<T>& times() const noexcept { return keys_.times(); }
     /// The keys, signs aligned (r_i . r_{i+1} >= 0).
     [[nodiscard]] const std::vector<DualQuaternion<T>>& poses() const noexcept {
@@ -928,6 +967,7 @@ private:
 };
 
 namespace detail {
+inline namespace DUALQUAT_ABI {
 
 template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> interpolating_eval(const InterpolatingSpline<T>& s, T t) {
@@ -946,7 +986,10 @@ template <int Order, class T>
     return r;
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace detail
+
+inline namespace DUALQUAT_ABI {
 
 /// @brief The interpolating spline at time t (interval by binary search, O(log n)).
 template <class T>
@@ -966,6 +1009,7 @@ template <class T>
     return detail::interpolating_eval<2>(spline, T(t));
 }
 
+}  // namespace DUALQUAT_ABI
 }  // namespace dualquat
 
 #endif  // DUALQUAT_TRAJECTORY_HPP

@@ -11,9 +11,10 @@
 
 #include <dualquat/batch.hpp>
 #include <dualquat/blend.hpp>
-#include <dualquat/skinning.hpp>
 #include <dualquat/dualquat.hpp>
 #include <dualquat/io.hpp>
+#include <dualquat/skinning.hpp>
+#include <dualquat/trajectory.hpp>
 
 namespace {
 
@@ -75,6 +76,14 @@ int use_everything() {
     const T weights[3] = {T(0.2), T(0.5), T(0.3)};
     ok += dq::is_unit(dq::blend(poses, weights, 3)) ? 1 : 0;
     ok += dq::mean(poses, weights, 3).converged ? 1 : 0;
+    const std::vector<T> times = {T(0), T(1), T(2.5)};
+    const std::vector<dq::DualQuaternion<T>> keys = {a, b, c};
+    auto track = dq::Track<T>::try_make(times, keys, {dq::Interpolator::sclerp});
+    if (track) {
+        const dq::DualQuaternion<T> at = dq::sample(*track, 0.7);
+        const dq::Twist<T> tw = dq::world_twist(dq::sample_velocity(*track, 0.7));
+        ok += dq::is_unit(at) && dot(tw.angular, tw.angular) >= T(0) ? 1 : 0;
+    }
     std::ostringstream os;
     os << a << r << p << n << aa << dq::to_screw(a);
     ok += os.str().empty() ? 0 : 1;
