@@ -121,7 +121,7 @@ using LongLanes = T;
 /// Elements i .. i + size - 1 of V's lanes (AoS), as one pose of packs, and back.
 template <class V, class T>
 [[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load_poses(const DualQuaternion<T>* p) noexcept {
-    Pose<Quaternion<V>> z;
+    Pose<Quaternion<V>> z{};
     simd::load_aos(&p->real.w, z.r.w, z.r.x, z.r.y, z.r.z, z.d.w, z.d.x, z.d.y, z.d.z);
     return z;
 }
@@ -131,7 +131,7 @@ DUALQUAT_INLINE void store_poses(DualQuaternion<T>* p, const Pose<Quaternion<V>>
 }
 template <class V, class T>
 [[nodiscard]] DUALQUAT_INLINE Vector3<V> load_points(const Vector3<T>* p) noexcept {
-    Vector3<V> v;
+    Vector3<V> v{};
     simd::load_aos(&p->x, v.x, v.y, v.z);
     return v;
 }
@@ -237,7 +237,7 @@ template <class In>
 /// A pose of packs and the lanes to recompute with the scalar function.
 template <class V>
 struct LanePoses {
-    Pose<Quaternion<V>> z;
+    Pose<Quaternion<V>> z{};
     simd::mask_t<V> fixup;
 };
 

@@ -35,9 +35,9 @@ public:
         return e;
     }
     /// No value, and why.
-    [[nodiscard]] static Expected failure(std::string message) {
+    [[nodiscard]] static Expected failure(const std::string& message) {
         Expected e;
-        e.error_ = std::move(message);
+        e.error_ = message;
         return e;
     }
 

@@ -84,10 +84,10 @@ template <class T>
     const T c = sign * trig.cos;
     const T sn = sign * trig.sin;
     // S v, S v_d, S w_d and g v.
-    Vector3<T> sv;
-    Vector3<T> svd;
-    T swd;
-    Vector3<T> gv;
+    Vector3<T> sv{};
+    Vector3<T> svd{};
+    T swd{};
+    Vector3<T> gv{};
     const T x = detail::math::fmax(T(1), detail::math::fabs(tau)) * delta;
     if (is_zero(f) && x < SeriesThreshold<T>::cancelling()) {
         // Integer tau near a full turn: S = -sign S0(delta), G = sign G0(delta) with the

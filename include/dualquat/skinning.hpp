@@ -174,7 +174,7 @@ template <std::size_t K, class I, class T>
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
         v.w[j] = w[j];
-        const std::size_t b = static_cast<std::size_t>(idx[j]);
+        const auto b = static_cast<std::size_t>(idx[j]);
         DUALQUAT_ASSERT(b < bones,
                         "batch::skin: a bone index is outside the palette; check the "
                         "mesh with batch::try_check_influences()");

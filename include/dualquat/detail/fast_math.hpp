@@ -93,7 +93,7 @@ template <class V>
     const V u = y * y;
     const V u2 = u * u;
     const auto& a = F::atan_c;
-    V p;
+    V p{};
     if constexpr (sizeof(a) / sizeof(a[0]) == 11) {
         p = (a[0] + a[1] * u) +
             u2 * ((a[2] + a[3] * u) +
@@ -137,8 +137,8 @@ template <class V>
     const V u = r * r;
     const auto& sc = F::sin_c;
     const auto& cc = F::cos_c;
-    V ps;
-    V pc;
+    V ps{};
+    V pc{};
     if constexpr (sizeof(sc) / sizeof(sc[0]) == 6) {
         const V u2 = u * u;
         ps = (sc[0] + sc[1] * u) + u2 * ((sc[2] + sc[3] * u) + u2 * (sc[4] + sc[5] * u));

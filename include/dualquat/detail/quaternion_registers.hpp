@@ -102,7 +102,7 @@ template <class T>
                                                   const RegQuat<T>* /*tag*/) noexcept {
     // Register by register: one memcpy of both made GCC copy the pose through the stack.
     const auto* bytes = static_cast<const unsigned char*>(static_cast<const void*>(&q));
-    RegQuat<T> r;
+    RegQuat<T> r{};
     simd::each<RegQuat<T>::regs>(
         [&](auto i) DUALQUAT_LAMBDA_INLINE { std::memcpy(&r.p[i], bytes + 16 * i, 16); });
     return r;

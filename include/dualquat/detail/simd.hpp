@@ -333,7 +333,7 @@ struct Pack {
     /// x in every lane.
     [[nodiscard]] static DUALQUAT_INLINE Pack broadcast(T x) noexcept {
         const R r = reg_splat<R>(x);
-        Pack out;
+        Pack out{};
         each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { out.p[i] = r; });
         return out;
     }
@@ -396,7 +396,7 @@ template <class T, std::size_t W, std::size_t K>
                                                    const Pack<T, W, K>& a,
                                                    const Pack<T, W, K>& b) noexcept {
     using B = reg_bits_t<T, W>;
-    Pack<T, W, K> r;
+    Pack<T, W, K> r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
         r.p[i] = __builtin_bit_cast(reg_t<T, W>, (__builtin_bit_cast(B, a.p[i]) & m.p[i]) |
                                                      (__builtin_bit_cast(B, b.p[i]) & ~m.p[i]));
@@ -408,9 +408,9 @@ template <class P, std::enable_if_t<!std::is_floating_point_v<P>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE P flag(const typename lane_traits<P>::mask& m) noexcept {
     using T = typename P::value_type;
     using B = reg_bits_t<T, sizeof(typename P::R)>;
-    constexpr std::size_t K = sizeof(m.p) / sizeof(m.p[0]);
+    constexpr std::size_t K = P::size / P::lanes_per_reg;
     const B one = __builtin_bit_cast(B, P::broadcast(T(1)).p[0]);
-    P r;
+    P r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
         r.p[i] = __builtin_bit_cast(typename P::R, one & m.p[i]);
     });
@@ -421,7 +421,7 @@ template <class T, std::size_t W, std::size_t K>
                                                          const Pack<T, W, K>& x) noexcept {
     using B = reg_bits_t<T, W>;
     const bits_t<T> sign = bits_t<T>(1) << (8 * sizeof(T) - 1);
-    Pack<T, W, K> r;
+    Pack<T, W, K> r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
         r.p[i] = __builtin_bit_cast(reg_t<T, W>, __builtin_bit_cast(B, x.p[i]) ^ (m.p[i] & sign));
     });
@@ -431,7 +431,7 @@ template <class T, std::size_t W, std::size_t K>
 [[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> abs(const Pack<T, W, K>& x) noexcept {
     using B = reg_bits_t<T, W>;
     const bits_t<T> magnitude = ~(bits_t<T>(1) << (8 * sizeof(T) - 1));
-    Pack<T, W, K> r;
+    Pack<T, W, K> r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
         r.p[i] = __builtin_bit_cast(reg_t<T, W>, __builtin_bit_cast(B, x.p[i]) & magnitude);
     });
@@ -439,7 +439,7 @@ template <class T, std::size_t W, std::size_t K>
 }
 template <class T, std::size_t W, std::size_t K>
 [[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> sqrt(const Pack<T, W, K>& x) noexcept {
-    Pack<T, W, K> r;
+    Pack<T, W, K> r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { r.p[i] = reg_sqrt(x.p[i]); });
     return r;
 }
@@ -455,7 +455,7 @@ template <class T, std::size_t W, std::size_t K>
 }
 template <class T, std::size_t W, std::size_t K>
 [[nodiscard]] DUALQUAT_INLINE PackMask<T, W, K> mask_not(const PackMask<T, W, K>& a) noexcept {
-    PackMask<T, W, K> r;
+    PackMask<T, W, K> r{};
     each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { r.p[i] = ~a.p[i]; });
     return r;
 }
@@ -509,7 +509,7 @@ DUALQUAT_INLINE void apply_quadrant(const PackMask<T, W, K>& q, Pack<T, W, K>& s
 /// Lanes from memory (any alignment) and back.
 template <class P>
 [[nodiscard]] DUALQUAT_INLINE P load(const typename P::value_type* p) noexcept {
-    P r;
+    P r{};
     std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
     return r;
 }
@@ -603,7 +603,7 @@ DUALQUAT_INLINE void zip(R& v0, R& v1, R& v2, R& v3, R& v4, R& v5, R& v6, R& v7)
 /// one, a perfect shuffle (zip) left by one.
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
-    R r;
+    R r{};
     std::memcpy(&r, p, sizeof r);
     return r;
 }
