@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     std::fprintf(
         f,
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-        "width=\"900\" height=\"470\" viewBox=\"0 0 900 470\" font-family=\"Helvetica, Arial, "
+        "width=\"900\" height=\"494\" viewBox=\"0 0 900 494\" font-family=\"Helvetica, Arial, "
         "sans-serif\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#f4f4f4\"/>\n");
     std::fprintf(f,
                  "<text x=\"14\" y=\"28\" font-size=\"19\" font-weight=\"bold\">%s: bone %s, %zu "
@@ -173,11 +173,11 @@ int main(int argc, char** argv) {
                      "<path class=\"speed\" data-method=\"%s\" d=\"%s\" fill=\"none\" "
                      "stroke=\"%s\" stroke-width=\"1.5\"/>\n",
                      c.id, polyline(sx, sy).c_str(), c.color);
-        std::fprintf(f, "<text x=\"%zu\" y=\"430\" font-size=\"12\" fill=\"%s\">%s</text>\n",
-                     14 + 300 * k, c.color, c.title);
+        std::fprintf(f, "<text x=\"14\" y=\"%zu\" font-size=\"11\" fill=\"%s\">%s</text>\n",
+                     422 + 18 * k, c.color, c.title);
     }
     std::fprintf(f,
-                 "<text x=\"14\" y=\"455\" font-size=\"12\" fill=\"#555\">Speed kinks at the keys "
+                 "<text x=\"14\" y=\"484\" font-size=\"12\" fill=\"#555\">Speed kinks at the keys "
                  "under SEP (C0); the interpolating spline passes through the keys with continuous "
                  "speed; the B-spline smooths them (C2).</text>\n</svg>\n");
     std::fclose(f);

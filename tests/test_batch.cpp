@@ -783,7 +783,14 @@ TEST_SUITE("batch") {
                 const DQ<T> s = scalar_op(op, p.a[i], p.b[i], t[i], T(0.5));
                 const real turn = std::fabs(L(t[i])) * relative_half_angle(p.a[i], p.b[i]);
                 if (turn > real(1.01) * L(dqd::FastMath<T>::reduction_limit) && op != Op::dlb) {
+#if defined(__FAST_MATH__)
+                    // -ffast-math may reassociate the same source differently where it is
+                    // inlined: the scalar function's result, not its bits.
+                    CHECK(dq_err(out[i], flat(s), pose_scale(p.a[i], p.b[i]), false) <=
+                          16 * eps<T>());
+#else
                     CHECK(same_bits(out[i], s));  // the lane was recomputed
+#endif
                 } else if (std::fabs(t[i]) == huge_t) {
                     // Not a fixup lane, but t^3 amplifies the rounding of the inputs (the G
                     // series of a near-translation): no accuracy claim to test, only finiteness.
