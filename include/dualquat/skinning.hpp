@@ -170,7 +170,7 @@ template <std::size_t K, class I, class T>
                                                                         std::size_t bones) {
     const I* idx = element(inf.indices, inf.index_stride, i);
     const T* w = element(inf.weights, inf.weight_stride, i);
-    VertexInfluences<K, I, T> v;
+    VertexInfluences<K, I, T> v{};
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
         v.w[j] = w[j];
