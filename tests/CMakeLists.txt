@@ -62,7 +62,8 @@ endif()
 # ---- the plain form (DUALQUAT_NO_SIMD: no vector registers, scalar and batch): what compilers
 # without vector extensions, and targets other than x86, run. The accuracy suites again.
 _dq_add_test_executable(dualquat_tests_nosimd
-  test_reference.cpp test_edge_cases.cpp test_robustness.cpp test_batch.cpp)
+  test_reference.cpp test_edge_cases.cpp test_robustness.cpp test_batch.cpp
+  test_relative_accuracy.cpp)
 target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS DUALQUAT_NO_SIMD)
 doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
 
