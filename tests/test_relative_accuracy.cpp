@@ -316,3 +316,41 @@ TEST_SUITE("shortest path at exactly pi") {
         }
     }
 }
+
+TEST_SUITE("extrapolation drift, moderate t") {
+    TEST_CASE_TEMPLATE(
+        "extrapolating to t between 2 and 20 keeps the input's unit defect and r . d at rounding",
+        T, float, double) {
+        // Beyond |t| = 2 the interpolators remove the component of Q1 along r_A and the result's
+        // dual part along r (interpolation.hpp); test_extremes.cpp checks t = 1e4 and 1e6, these
+        // points the range just above the switch, where the drift without the removal is about
+        // |t| ulps. Equal rotations (the float r, |r|^2 - 1 = -6e-8) and translations 1
+        // apart.
+        real& w_n =
+            worst_error<T>("slerp/sclerp ||q|^2 - 1| (eps), t in [2.5, 19], equal rotations");
+        real& w_rd = worst_error<T>("sclerp |r.d| / max(1, |d|) (eps), t in [2.5, 19]");
+        const real eps = static_cast<real>(std::numeric_limits<T>::epsilon());
+        const auto r = dq::from_axis_angle(dq::Vector3<T>{T(0.48), T(-0.6), T(0.64)}, T(0.12));
+        const auto a = dq::from_rotation_translation(r, dq::Vector3<T>{T(1), T(2), T(-1)});
+        const auto b = dq::from_rotation_translation(r, dq::Vector3<T>{T(1.5), T(2.5), T(-0.3)});
+        const auto n2m1 = [](const ref::Quat& q) {
+            return std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1);
+        };
+        const real input_defect = n2m1(ref::of(r)) / eps;
+        for (const T t : {T(2.5), T(5), T(10), T(19), T(-5), T(-19)}) {
+            CAPTURE(t);
+            const real e_slerp = n2m1(ref::of(dq::slerp(r, r, t))) / eps;
+            const ref::Dq z = ref::of(dq::sclerp(a, b, t));
+            const real e_sclerp = n2m1(z.r) / eps;
+            const real rd = z.r.w * z.d.w + z.r.x * z.d.x + z.r.y * z.d.y + z.r.z * z.d.z;
+            const real dn =
+                std::sqrt(z.d.w * z.d.w + z.d.x * z.d.x + z.d.y * z.d.y + z.d.z * z.d.z);
+            const real e_rd = std::fabs(rd) / std::fmax(real(1), dn) / eps;
+            w_n = worst(w_n, worst(e_slerp, e_sclerp));
+            w_rd = worst(w_rd, e_rd);
+            CHECK(e_slerp <= input_defect + bar<T>(0.1L, 0.25L));
+            CHECK(e_sclerp <= input_defect + bar<T>(0.1L, 0.25L));
+            CHECK(e_rd <= bar<T>(0.05L, 0.0625L));
+        }
+    }
+}
