@@ -112,9 +112,9 @@ template <class T, class I = std::uint32_t>
 struct Packed {
     std::vector<I> idx;
     db::Influences<I, T> inf;
-    Packed(const Mesh<T>& m) : idx(m.idx.begin(), m.idx.end()) {
-        inf = {idx.data(), m.k * sizeof(I), m.w.data(), m.k * sizeof(T), m.k};
-    }
+    explicit Packed(const Mesh<T>& m)
+        : idx(m.idx.begin(), m.idx.end()),
+          inf{idx.data(), m.k * sizeof(I), m.w.data(), m.k * sizeof(T), m.k} {}
 };
 
 template <class T>
@@ -154,7 +154,7 @@ RefM matrix_of(const ref::Dq& b) {
     const ref::Quat r = b.r;
     const real n2 = r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z;
     const real w = r.w, x = r.x, y = r.y, z = r.z;
-    RefM m;
+    RefM m{};
     m.a[0][0] = (w * w + x * x - y * y - z * z) / n2;
     m.a[0][1] = 2 * (x * y - w * z) / n2;
     m.a[0][2] = 2 * (x * z + w * y) / n2;
@@ -593,7 +593,7 @@ TEST_SUITE("skinning") {
             m.w[4 * 3 + 1] = std::numeric_limits<T>::quiet_NaN();
             CHECK(db::try_check_influences(p.inf, pal.size(), m.n).error().find("vertex 3") !=
                   std::string::npos);
-            for (std::size_t j = 0; j < 4; ++j) m.w[4 * 3 + j] = T(0);
+            for (std::size_t j = 0; j < 4; ++j) m.w[std::size_t{4 * 3} + j] = T(0);
             CHECK(db::try_check_influences(p.inf, pal.size(), m.n).error().find("all weights 0") !=
                   std::string::npos);
         }

@@ -721,7 +721,7 @@ template <class T>
             return std::nullopt;
         }
     }
-    BoneDecomposition<T> d;
+    BoneDecomposition<T> d{};
     d.rigid = from_matrix(m);
     if (!is_unit(d.rigid)) {
         return std::nullopt;
