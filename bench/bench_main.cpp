@@ -222,7 +222,7 @@ public:
         }
         show(name);
     }
-    void finish() {
+    void finish() const {
         if (tty_ && done_ > 0) std::fprintf(stderr, "\r\033[K");
         std::fflush(stderr);
     }

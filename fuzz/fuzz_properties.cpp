@@ -423,17 +423,18 @@ void extremes(const Checker<T>& c) {
     }
     // The batch functions give the scalar function's results for the pair (exact pi in mode 7)
     // at every position of a block.
-    dq::DualQuaternion<T> as[7], bs[7], out[7];
-    for (int i = 0; i < 7; ++i) as[i] = c.a, bs[i] = c.b;
-    dq::batch::sclerp(as, bs, c.t, out, 7);
+    std::array<dq::DualQuaternion<T>, 7> as{}, bs{}, out{};
+    as.fill(c.a);
+    bs.fill(c.b);
+    dq::batch::sclerp(as.data(), bs.data(), c.t, out.data(), out.size());
     const dq::DualQuaternion<T> s = dq::sclerp(c.a, c.b, c.t);
-    for (int i = 0; i < 7; ++i) {
-        c.check_element(out[i], s, "batch::sclerp == sclerp (exact-pi pairs included)");
+    for (const dq::DualQuaternion<T>& z : out) {
+        c.check_element(z, s, "batch::sclerp == sclerp (exact-pi pairs included)");
     }
-    dq::batch::dlb(as, bs, c.t, out, 7);
+    dq::batch::dlb(as.data(), bs.data(), c.t, out.data(), out.size());
     const dq::DualQuaternion<T> d = dq::dlb(c.a, c.b, c.t);
-    for (int i = 0; i < 7; ++i) {
-        c.check_element(out[i], d, "batch::dlb == dlb (exact-pi pairs included)");
+    for (const dq::DualQuaternion<T>& z : out) {
+        c.check_element(z, d, "batch::dlb == dlb (exact-pi pairs included)");
     }
     // A uniformly scaled rigid matrix gives the rotation back, for any representable scale.
     std::array<T, 16> m = dq::to_matrix(c.a);
