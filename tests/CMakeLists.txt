@@ -6,6 +6,7 @@ add_subdirectory(abi)  # translation units with different macros and instruction
 # headers): built as part of `all`, so a warning in a header breaks the build; run as a test.
 add_executable(dualquat_strict_user strict/strict_user.cpp)
 target_include_directories(dualquat_strict_user PRIVATE "${PROJECT_SOURCE_DIR}/include")
+target_compile_features(dualquat_strict_user PRIVATE cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(dualquat_strict_user PRIVATE -Werror -Wall -Wextra -Wpedantic
     -Wconversion -Wshadow -Wfloat-equal -Wdouble-promotion -Wold-style-cast)
