@@ -157,7 +157,8 @@ TEST_SUITE("conveniences") {
             const dq::Quaternion<T> q = {T(0), static_cast<T>(r), static_cast<T>(-r),
                                          static_cast<T>(r)};
             const dq::AxisAngle<T> got = dq::to_axis_angle(q);
-            CHECK(got.angle == doctest::Approx(dq::pi<T>).epsilon(static_cast<double>(eps<T>())));
+            CHECK(got.angle == doctest::Approx(static_cast<double>(dq::pi<T>))
+                                   .epsilon(static_cast<double>(eps<T>())));
             CHECK(ref::norm(ref::of(got.axis) - ref::Vec{r, -r, r}) <=
                   2 * static_cast<real>(eps<T>()));
             // -q: the opposite axis, the same rotation

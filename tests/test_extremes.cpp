@@ -96,7 +96,7 @@ TEST_SUITE("extremes") {
         CHECK(h.dual == dq::Quaternion<T>{T(0), T(0), T(0), T(0)});
         const DQ<T> l = dq::log(z);
         CHECK(all_finite(l));
-        CHECK(std::fabs(l.real.x - real(pi)) <= 4 * eps<T>() * real(pi));
+        CHECK(std::fabs(real(l.real.x) - pi) <= 4 * real(eps<T>()) * pi);
         const DQ<T> back = dq::exp(l);
         CHECK(all_finite(back));
         CHECK(back == approx_pose(z, 4 * eps<T>()));
@@ -130,13 +130,13 @@ TEST_SUITE("extremes") {
         for (const T t : {T(3), T(-7), T(1e2), T(1e4), T(-1e4), T(1e6)}) {
             CAPTURE(t);
             const dq::Quaternion<T> q = dq::slerp(r, r, t);
-            CHECK(std::fabs(real(dq::dot(q, q)) - 1) <= input + 8 * eps<T>());
+            CHECK(std::fabs(real(dq::dot(q, q)) - 1) <= input + 8 * real(eps<T>()));
             for (const DQ<T>& z : {dq::sclerp(a, b, t), dq::seplerp(a, b, t),
                                    dq::kenlerp(a, b, t, T(2)), dq::sclerp(a, c, t)}) {
-                CHECK(std::fabs(real(dq::dot(z.real, z.real)) - 1) <= input + 8 * eps<T>());
+                CHECK(std::fabs(real(dq::dot(z.real, z.real)) - 1) <= input + 8 * real(eps<T>()));
                 // r . d relative to the result's translation, as is_unit() weighs it.
                 const real scale = std::fmax(real(1), translation_norm(z) / 2);
-                CHECK(std::fabs(real(dq::dot(z.real, z.dual))) / scale <= 8 * eps<T>());
+                CHECK(std::fabs(real(dq::dot(z.real, z.dual))) / scale <= 8 * real(eps<T>()));
             }
         }
     }
