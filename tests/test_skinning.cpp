@@ -593,7 +593,7 @@ TEST_SUITE("skinning") {
             m.w[4 * 3 + 1] = std::numeric_limits<T>::quiet_NaN();
             CHECK(db::try_check_influences(p.inf, pal.size(), m.n).error().find("vertex 3") !=
                   std::string::npos);
-            for (std::size_t j = 0; j < 4; ++j) m.w[std::size_t{4 * 3} + j] = T(0);
+            for (std::size_t j = 0; j < 4; ++j) m.w[std::size_t{12} + j] = T(0);
             CHECK(db::try_check_influences(p.inf, pal.size(), m.n).error().find("all weights 0") !=
                   std::string::npos);
         }

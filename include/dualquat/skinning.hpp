@@ -442,6 +442,18 @@ DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
     }
 }
 
+/// The body of every public skinning function: the preconditions, nothing to do for n = 0 or
+/// no bones, then loop(std::integral_constant<std::size_t, k>) for the influences' k.
+template <class P, class I, class T, class F>
+void skin_call(const P* palette, const Influences<I, T>& influences, const SkinInput<T>& in,
+               const SkinOutput<T>& out, std::size_t bones, std::size_t n, const F& loop) {
+    check_call(palette, influences, in, out, bones, n);
+    if (n == 0 || bones == 0) {
+        return;
+    }
+    with_k(influences.k, loop);
+}
+
 #if DUALQUAT_SIMD
 /// @cond INTERNAL
 #define DUALQUAT_SKIN_LANES 1
@@ -626,11 +638,7 @@ inline namespace DUALQUAT_ABI {
 template <class T, class I>
 void skin_dq(const DualQuaternion<T>* palette, const Influences<I, T>& influences,
              const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    detail::check_call(palette, influences, in, out, bones, n);
-    if (n == 0 || bones == 0) {
-        return;
-    }
-    detail::with_k(influences.k, [&](auto k) {
+    detail::skin_call(palette, influences, in, out, bones, n, [&](auto k) {
         detail::skin_dq_loop<decltype(k)::value>(palette, influences, in, out, bones, n);
     });
 }
@@ -652,12 +660,8 @@ template <class T, class I>
 void skin_dq_scaled(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                     const Influences<I, T>& influences, const SkinInput<T>& in,
                     const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    detail::check_call(rigid, influences, in, out, bones, n);
     DUALQUAT_ASSERT(n == 0 || scale_shear != nullptr, "batch::skin_dq_scaled: null scale_shear");
-    if (n == 0 || bones == 0) {
-        return;
-    }
-    detail::with_k(influences.k, [&](auto k) {
+    detail::skin_call(rigid, influences, in, out, bones, n, [&](auto k) {
         detail::skin_dq_scaled_loop<decltype(k)::value>(rigid, scale_shear, influences, in, out,
                                                         bones, n);
     });
@@ -671,11 +675,7 @@ void skin_dq_scaled(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_sh
 template <class T, class I>
 void skin_lbs(const Matrix3x4<T>* palette, const Influences<I, T>& influences,
               const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    detail::check_call(palette, influences, in, out, bones, n);
-    if (n == 0 || bones == 0) {
-        return;
-    }
-    detail::with_k(influences.k, [&](auto k) {
+    detail::skin_call(palette, influences, in, out, bones, n, [&](auto k) {
         detail::skin_lbs_loop<decltype(k)::value>(palette, influences, in, out, bones, n);
     });
 }
@@ -685,11 +685,7 @@ void skin_lbs(const Matrix3x4<T>* palette, const Influences<I, T>& influences,
 template <class T, class I>
 void skin_lbs(const std::array<T, 16>* palette, const Influences<I, T>& influences,
               const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    detail::check_call(palette, influences, in, out, bones, n);
-    if (n == 0 || bones == 0) {
-        return;
-    }
-    detail::with_k(influences.k, [&](auto k) {
+    detail::skin_call(palette, influences, in, out, bones, n, [&](auto k) {
         detail::skin_lbs_loop<decltype(k)::value>(palette, influences, in, out, bones, n);
     });
 }
