@@ -68,7 +68,8 @@ struct SkinScene {
                 {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
             glm::mat<4, 4, T, glm::defaultp> g(T(1));
             for (int c = 0; c < 4; ++c) {
-                for (int rr = 0; rr < 4; ++rr) g[c][rr] = m[std::size_t(4 * c + rr)];
+                for (int rr = 0; rr < 4; ++rr)
+                    g[c][rr] = m[static_cast<std::size_t>(4 * c) + static_cast<std::size_t>(rr)];
             }
             mat4.push_back(g);
             GlmDQ<T> gd;
@@ -89,7 +90,7 @@ struct SkinScene {
                 sum += x;
             }
             // Neighbouring bones, as on a real mesh (palette reads stay in cache either way).
-            const std::size_t base = static_cast<std::size_t>(uniform(0, skin_bones - skin_k));
+            const auto base = static_cast<std::size_t>(uniform(0, skin_bones - skin_k));
             for (std::size_t j = 0; j < skin_k; ++j) {
                 w.push_back(static_cast<T>(ws[j] / sum));
                 idx.push_back(static_cast<std::uint16_t>(base + j));
@@ -99,10 +100,10 @@ struct SkinScene {
         out_nrm.resize(nrm.size());
     }
 
-    db::Influences<std::uint16_t, T> influences() const {
+    [[nodiscard]] db::Influences<std::uint16_t, T> influences() const {
         return {idx.data(), skin_k * sizeof(std::uint16_t), w.data(), skin_k * sizeof(T), skin_k};
     }
-    db::SkinInput<T> input() const { return {{pos.data()}, {nrm.data()}, {}}; }
+    [[nodiscard]] db::SkinInput<T> input() const { return {{pos.data()}, {nrm.data()}, {}}; }
     db::SkinOutput<T> output() { return {{out_pos.data()}, {out_nrm.data()}, {}}; }
 };
 

@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
         std::vector<float> d(n);
         double dmax = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            const double dx = double(lbs[3 * i] - dqs[3 * i]),
-                         dy = double(lbs[3 * i + 1] - dqs[3 * i + 1]),
-                         dz = double(lbs[3 * i + 2] - dqs[3 * i + 2]);
+            const auto dx = double(lbs[3 * i] - dqs[3 * i]),
+                       dy = double(lbs[3 * i + 1] - dqs[3 * i + 1]),
+                       dz = double(lbs[3 * i + 2] - dqs[3 * i + 2]);
             d[i] = float(std::sqrt(dx * dx + dy * dy + dz * dz));
             dmax = std::max(dmax, double(d[i]));
         }

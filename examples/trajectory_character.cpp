@@ -61,7 +61,7 @@ std::string polyline(const std::vector<double>& xs, const std::vector<double>& y
     std::string d;
     char buf[48];
     for (std::size_t i = 0; i < xs.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.1f %.1f", i ? " L" : "M", xs[i], ys[i]);
+        std::snprintf(buf, sizeof buf, "%s%.1f %.1f", i != 0 ? " L" : "M", xs[i], ys[i]);
         d += buf;
     }
     return d;

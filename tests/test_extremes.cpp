@@ -3,6 +3,7 @@
 // [0, 1], uniformly scaled matrices. Each case failed before its fix (NaN, infinity, a drift off
 // the unit set, undefined behaviour under UBSan); the expected values are closed forms.
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -26,7 +27,10 @@ using DQ = dq::DualQuaternion<T>;
 /// Equal componentwise (0 == -0), or the same bits (NaN).
 template <class T>
 bool same(const DQ<T>& a, const DQ<T>& b) {
-    return a == b || std::memcmp(&a, &b, sizeof a) == 0;
+    std::array<unsigned char, sizeof a> bits_a{}, bits_b{};
+    std::memcpy(bits_a.data(), &a, sizeof a);
+    std::memcpy(bits_b.data(), &b, sizeof b);
+    return a == b || bits_a == bits_b;
 }
 
 /// Exponents from where the series used to overflow (float 3.26e9, double 8.8e76) to near the

@@ -456,6 +456,7 @@ TEST_SUITE("trajectory") {
             o.ends = ends;
             const dq::Track<T> tr = make_track<T>(times, keys, o);
             std::vector<T> q;
+            q.reserve(3100);
             // sorted, dense and sparse, with repeats, beyond both ends; then shuffled
             for (int k = 0; k < 3000; ++k) q.push_back(times.front() - 2 + T(k) * T(0.13));
             q.push_back(q.back());
@@ -588,10 +589,11 @@ TEST_SUITE("trajectory") {
             CAPTURE(c.cat);
             const T t0 = reference::parse_exact<T>(c.in[0]);
             const T dt = reference::parse_exact<T>(c.in[1]);
-            const std::size_t m = std::size_t(std::stoi(c.in[2]));
+            const auto m = static_cast<std::size_t>(std::stoi(c.in[2]));
             REQUIRE(c.in.size() == 4 + 8 * m);
             REQUIRE(c.out.size() == 24);
             std::vector<DQ<T>> controls;
+            controls.reserve(m);
             for (std::size_t k = 0; k < m; ++k) controls.push_back(dq_at<T>(c.in, 3 + 8 * k));
             const T t = reference::parse_exact<T>(c.in[3 + 8 * m]);
             const dq::SplineForm form =
@@ -652,6 +654,7 @@ TEST_SUITE("trajectory") {
                 const std::vector<DQ<T>> c = hard_controls<T>(rng, 7);
                 const DQ<T> g = random_pose<T>(rng);
                 std::vector<DQ<T>> gc;
+                gc.reserve(c.size());
                 for (const DQ<T>& z : c) gc.push_back(dq::normalize(g * z));
                 const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, form);
                 const dq::CubicBSpline<T> gs = make_spline(T(0), T(1), gc, form);
@@ -677,6 +680,7 @@ TEST_SUITE("trajectory") {
                 dq::from_axis_angle(dq::Vector3<T>{T(0), T(0.6), T(0.8)}, T(0.9)),
                 dq::Vector3<T>{T(20), T(-12), T(8)});
             std::vector<DQ<T>> cd;
+            cd.reserve(c.size());
             for (const DQ<T>& z : c) cd.push_back(dq::normalize(z * d));
             const real scale = scale_of(cd) + scale_of(c);
             for (T t : {T(0.3), T(1.5), T(2.7)}) {
@@ -714,6 +718,7 @@ TEST_SUITE("trajectory") {
         }
         // The same rotation everywhere: the coupled steps are pure translations.
         std::vector<DQ<T>> tr;
+        tr.reserve(6);
         const dq::Quaternion<T> r = random_unit_quaternion<T>(rng);
         for (int k = 0; k < 6; ++k) {
             tr.push_back(
@@ -851,7 +856,7 @@ TEST_SUITE("trajectory") {
             const real scale = scale_of(keys);
             for (T t : {T(0.1), T(1.2), T(2.0), T(2.9)}) {
                 CAPTURE(t);
-                const std::size_t i = std::size_t(t / T(0.75));
+                const auto i = static_cast<std::size_t>(t / T(0.75));
                 CHECK(dq::sample(s, t) ==
                       approx_pose(dq::sclerp(keys[i], keys[i + 1], (t - times[i]) / T(0.75)),
                                   chained_tol<T>() * T(10), scale));
@@ -976,7 +981,7 @@ TEST_SUITE("trajectory") {
             if (c.prec != prec_name<T>() || c.op != "interpolating") continue;
             CAPTURE(c.lineno);
             CAPTURE(c.cat);
-            const std::size_t n = std::size_t(std::stoi(c.in[0]));
+            const auto n = static_cast<std::size_t>(std::stoi(c.in[0]));
             REQUIRE(c.in.size() == 2 + 9 * n);
             REQUIRE(c.out.size() == 24);
             std::vector<T> times;

@@ -66,11 +66,18 @@ tidy "$out/fuzz" "$root/fuzz/" "$out/clang-tidy-fuzz.log"
 #   characters of os.str().c_str() before the temporary dies (false positive).
 # - internalAstError in tests/support/test_support.hpp: cppcheck 2.10 cannot parse the variable
 #   template is_float_v (its own parser limit, not a finding).
+# - passedByValue in include/dualquat/skinning.hpp: the skinning loops take the stream structs
+#   by value on purpose (a stream read through a reference is reloaded after every output store,
+#   which may alias it; said beside the loops).
+# - noExplicitConstructor in include/dualquat/config.hpp: detail::ScalarArg (scalar_t) converts
+#   implicitly by design (any arithmetic argument; clang-tidy's NOLINT says so beside it).
 # GLM_VERSION: GLM is a system header cppcheck does not read; without it dualquat/glm.hpp's
 # version guard (#error) would stop every translation unit that includes the adapter.
 cppcheck_args=(--enable=warning,style,performance,portability --inline-suppr --error-exitcode=1
     -q -j "$jobs" -DGLM_VERSION=999 --suppress=missingIncludeSystem --suppress=useStlAlgorithm
     --suppress=unusedStructMember "--suppress=passedByValue:*tests/support/*"
+    "--suppress=passedByValue:*include/dualquat/skinning.hpp"
+    "--suppress=noExplicitConstructor:*include/dualquat/config.hpp"
     "--suppress=returnDanglingLifetime:*tests/support/test_support.hpp"
     "--suppress=internalAstError:*tests/support/test_support.hpp"
     --template='{file}:{line}: {severity}: {message} [{id}]')

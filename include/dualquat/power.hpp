@@ -198,6 +198,8 @@ template <class T>
         // 1 / s overflows for a subnormal s.
         omega = phi * dir.unit;
         const Vector3<T> vd_perp = vd - dot(vd, dir.unit) * dir.unit;
+        // cppcheck 2.10 reports phi as reassigned here (redundantAssignment); it is const.
+        // cppcheck-suppress redundantAssignment
         u = phi * Vector3<T>{vd_perp.x / s, vd_perp.y / s, vd_perp.z / s} - (wd / s) * dir.unit;
     }
     return {{T(0), omega.x, omega.y, omega.z}, {T(0), u.x, u.y, u.z}};

@@ -173,6 +173,8 @@ template <std::size_t K, class I, class T>
     VertexInfluences<K, I, T> v{};
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
+        // cppcheck 2.10 reports this store as unread (unreadVariable); v.w is read below.
+        // cppcheck-suppress unreadVariable
         v.w[j] = w[j];
         const auto b = static_cast<std::size_t>(idx[j]);
         DUALQUAT_ASSERT(b < bones,

@@ -14,6 +14,7 @@
 ///   coordinates, not the spatial twist's velocity of the world origin).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -137,9 +138,9 @@ template <class T>
 /// A number for a message: shortest form that shows the value ("nan", "inf", "0.5", "1e-09").
 template <class T>
 [[nodiscard]] std::string format_number(T x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(x));
-    return buf;
+    std::array<char, 32> buf{};
+    std::snprintf(buf.data(), buf.size(), "%.9g", static_cast<double>(x));
+    return buf.data();
 }
 
 /// q (a + eps b) for a dual number a + eps b (it commutes with every dual quaternion).

@@ -44,10 +44,9 @@ inline const Data& data() {
                 "cannot open " + path + " (regenerate: python3 tests/reference/generate_blend.py)";
             return r;
         }
-        std::string line;
         std::size_t lineno = 0;
         try {
-            while (std::getline(f, line)) {
+            for (std::string line; std::getline(f, line);) {
                 ++lineno;
                 if (line.empty() || line[0] == '#') {
                     continue;
