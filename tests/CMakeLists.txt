@@ -177,7 +177,8 @@ set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
 # (tools/readme_commands.py: the workflows, network, display and long jobs are skipped, each
 # with its reason; apt-get lines are checked offline). Minutes: it configures and builds
 # build/dev in the copy. `ctest -L readme` runs it alone; `tools/readme_commands.py --list
-# README.md` shows what it runs.
+# README.md` shows what it runs. It does the same whatever this build's flags, so the asan, clang
+# and fastmath test presets exclude its label (CI runs it once, in the test workflow).
 find_package(Python3 QUIET COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME readme.commands
