@@ -216,6 +216,9 @@ std::map<std::string, InterpolationBatch<T>> interpolation_batches(const std::st
     std::map<std::string, InterpolationBatch<T>> batches;  // key: beta ("" if none)
     for (const RefCase& c : ref_cases()) {
         if (c.op != op || c.prec != prec_name<T>()) continue;
+        // The large-beta cases are too few per beta for a batch each (test_relative_accuracy.cpp
+        // checks them; the hard-pair test below runs the batch at beta = -30 and 1e3).
+        if (c.cat.rfind("large_beta_", 0) == 0) continue;
         const std::string key = op == "kenlerp" ? c.in.at(17) : std::string();
         batches[key].cases.push_back(&c);
     }
@@ -611,7 +614,8 @@ TEST_SUITE("batch") {
         const Pairs<T> p = hard_pairs<T>(999, 5);
         const std::size_t n = p.a.size();
         for (const Op op : all_ops) {
-            for (const T beta : {T(0), T(0.5), T(1), T(2)}) {
+            // Beyond |beta| = 2 KenLERP forms its bulge (interpolation.hpp): -30 and 1e3 take it.
+            for (const T beta : {T(0), T(0.5), T(1), T(2), T(-30), T(1000)}) {
                 if (op != Op::kenlerp && beta != T(0)) continue;
                 const std::string name = op_name(op);
                 CAPTURE(name);
@@ -638,6 +642,12 @@ TEST_SUITE("batch") {
                 }
                 MESSAGE(mismatches << " of " << n << " elements differ from the scalar in bits");
 #if !defined(__FMA__)
+#if defined(__FAST_MATH__)
+                // -ffast-math reassociates KenLERP's bulge (|beta| > 2) differently in the scalar
+                // and the pack instantiation (found by bisection: -fno-associative-math makes
+                // them equal); beta multiplies that rounding. The bound above still holds.
+                if (op == Op::kenlerp && std::fabs(beta) > T(2)) continue;
+#endif
                 CHECK(mismatches == 0);
 #endif
             }

@@ -31,6 +31,7 @@
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
 
+#include "support/reference_cases.hpp"
 #include "support/test_support.hpp"
 
 namespace dq = dualquat;
@@ -67,7 +68,7 @@ RefScrew screw_of(ref::Dq z) {
     z.r = real(1) / n * z.r;
     const ref::Vec v = ref::vec(z.r);
     const real s = ref::norm(v);
-    RefScrew o;
+    RefScrew o{};
     o.angle = 2 * std::atan2(s, z.r.w);
     o.l = (real(1) / s) * v;
     const ref::Vec t = ref::translation(z);
@@ -79,7 +80,7 @@ RefScrew screw_of(ref::Dq z) {
 
 /// |a - b| / |b| in eps of T.
 template <class T>
-real relative(ref::Vec a, ref::Vec b) {
+real relative(const ref::Vec& a, const ref::Vec& b) {
     return ref::norm(a - b) / ref::norm(b) / static_cast<real>(std::numeric_limits<T>::epsilon());
 }
 
@@ -352,5 +353,63 @@ TEST_SUITE("extrapolation drift, moderate t") {
             CHECK(e_sclerp <= input_defect + bar<T>(0.1L, 0.25L));
             CHECK(e_rd <= bar<T>(0.05L, 0.0625L));
         }
+    }
+}
+
+TEST_SUITE("kenlerp far from beta in [0, 1]") {
+    TEST_CASE_TEMPLATE(
+        "kenlerp's translation stays within a few eps of the 80-digit reference for "
+        "|beta| from 3 to 1e6",
+        T, float, double) {
+        // The result is t_SEP + beta (t_ScLERP - t_SEP): formed as a difference, beta multiplies
+        // its rounding (issue 12 item 9: ~1.7e3 eps at beta = 1e3; 605 eps on these cases). The
+        // error is measured against the first-order conditioning of the exact function at the
+        // rounded inputs: the chord's terms |1 - t| |t_A| + |t| |t_B|, and the bulge's change
+        // under a change of eps in the inputs, beta |t (t - 1)| (2 + |2t - 1|) (|t_A| + |t_B|)
+        // (the bulge is linear in t_B - t_A, whose rounding is eps (|t_A| + |t_B|); it and its
+        // derivatives along the angle vanish at t = 0 and t = 1; docs/math.md 5.4), or the
+        // result's size if larger. Cases: tests/reference/cases.txt, categories large_beta_*
+        // (random pairs, relative angles 1e-12 ... 1e-1 and at the series thresholds, near pi and
+        // 2 pi, pure relative translations; t from -0.5 to 3).
+        namespace rc = dualquat_test::reference;
+        REQUIRE_MESSAGE(rc::data().error.empty(), rc::data().error);
+        real& w =
+            worst_error<T>("kenlerp translation (eps of its conditioning), |beta| in [3, 1e6]");
+        const real eps = static_cast<real>(std::numeric_limits<T>::epsilon());
+        const char* prec = is_float_v<T> ? "f32" : "f64";
+        std::size_t n = 0;
+        for (const rc::Case& c : rc::data().cases) {
+            if (c.op != "kenlerp" || c.prec != prec || c.cat.rfind("large_beta_", 0) != 0) {
+                continue;
+            }
+            CAPTURE(c.lineno);
+            CAPTURE(c.cat);
+            const auto z = [&](std::size_t at) {
+                dq::DualQuaternion<T> q{};
+                T* f[8] = {&q.real.w, &q.real.x, &q.real.y, &q.real.z,
+                           &q.dual.w, &q.dual.x, &q.dual.y, &q.dual.z};
+                for (std::size_t i = 0; i < 8; ++i) *f[i] = rc::parse_exact<T>(c.in.at(at + i));
+                return q;
+            };
+            const dq::DualQuaternion<T> a = z(0), b = z(8);
+            const T t = rc::parse_exact<T>(c.in.at(16));
+            const T beta = rc::parse_exact<T>(c.in.at(17));
+            const ref::Dq want = {{c.out[0], c.out[1], c.out[2], c.out[3]},
+                                  {c.out[4], c.out[5], c.out[6], c.out[7]}};
+            const ref::Vec tw = ref::translation(want);
+            const ref::Vec got = ref::translation(ref::of(dq::kenlerp(a, b, t, beta)));
+            const real lt = static_cast<real>(t);
+            const real ta = ref::norm(ref::translation(ref::of(a)));
+            const real tb = ref::norm(ref::translation(ref::of(b)));
+            const real chord = std::fabs(1 - lt) * ta + std::fabs(lt) * tb;
+            const real bulge = std::fabs(static_cast<real>(beta)) * std::fabs(lt * (lt - 1)) *
+                               (2 + std::fabs(2 * lt - 1)) * (ta + tb);
+            const real scale = std::fmax(real(1), std::fmax(chord + bulge, ref::norm(tw)));
+            const real e = ref::norm(got - tw) / scale / eps;
+            w = worst(w, e);
+            CHECK(e <= bar<T>(5, 8));
+            ++n;
+        }
+        CHECK(n >= 100);
     }
 }

@@ -747,6 +747,49 @@ for _ in range(20):
     beta = mp.mpf(float(rng.uniform(-1, 3)))
     e_kl = max(e_kl, dq_dist(kenlerp(dq_mul(C, A), dq_mul(C, B), tau, beta), dq_mul(C, kenlerp(A, B, tau, beta))))
 report("KenLERP deviation Delta(tau) formula", e_delta, 1e-40)
+# The form the library computes (5.4, "Computing the bulge"): in world axes, with the half angle
+# phi = atan2(s, |w|) of r_B' r_A*, L its unit axis, Q = t_B - t_A,
+#   Delta = alpha Q_perp + gamma L x Q, alpha = 1/2 (sin(n phi)/sin(phi) - n), n = 2 tau - 1,
+#   gamma = sin(tau phi) sin((tau - 1) phi) / sin(phi);
+# and alpha's series 2 (n phi)(tau phi)(tau - 1)(phi / s) F[u, v], F = divided difference of
+# sinc(sqrt(x)) at u = (n phi)^2, v = phi^2, 13 (8) terms for u <= 9, v <= (pi/2)^2.
+def bulge_F(u, v, terms):
+    f, h, vj, c = 0, mp.mpf(1), mp.mpf(1), -mp.mpf(1) / 6
+    for k in range(1, terms + 1):
+        f += c * h
+        vj *= v
+        h = u * h + vj
+        c = -c / ((2 * k + 2) * (2 * k + 3))
+    return f
+e_bulge = e_series = 0
+for _ in range(20):
+    A, B = rand_dq_mp(), rand_dq_mp()
+    Bf = B if qdot(A[0], B[0]) >= 0 else dq_neg(B)
+    rel = qmul(Bf[0], qconj(A[0]))
+    s = vnorm(qvec(rel))
+    phi = mp.atan2(s, rel[0])
+    L = vscale(1 / s, qvec(rel))
+    Q = vsub(dq_translation(Bf), dq_translation(A))
+    for tau in (mp.mpf("-0.5"), mp.mpf("0.001"), mp.mpf("0.3"), mp.mpf("0.999"), mp.mpf("2.5"), mp.mpf(40)):
+        n = 2 * tau - 1
+        alpha = (mp.sin(n * phi) / s - n) / 2
+        gamma = mp.sin(tau * phi) * mp.sin((tau - 1) * phi) / s
+        Qp = vsub(Q, vscale(vdot(Q, L), L))
+        pred = vadd(vscale(alpha, Qp), vscale(gamma, vcross(L, Q)))
+        delta = vsub(dq_translation(sclerp(A, B, tau)), dq_translation(sep(A, B, tau)))
+        e_bulge = max(e_bulge, vdist(pred, delta) / max(1, vnorm(Q)))
+for ph in (mp.mpf("1e-9"), mp.mpf("0.01"), mp.mpf("0.5"), mp.pi / 2):
+    for tau in (mp.mpf("0.001"), mp.mpf("0.3"), mp.mpf("0.999"), mp.mpf("2"), mp.mpf(3) / ph / 2):
+        n = 2 * tau - 1
+        if abs(n * ph) > 3:
+            continue
+        s = mp.sin(ph)
+        alpha = (mp.sin(n * ph) / s - n) / 2
+        for terms, eps in ((13, mp.mpf(2) ** -53), (8, mp.mpf(2) ** -24)):
+            ser = 2 * (n * ph) * (tau * ph) * (tau - 1) * (ph / s) * bulge_F((n * ph) ** 2, ph ** 2, terms)
+            e_series = max(e_series, abs(ser - alpha) / abs(alpha) / eps)
+report("KenLERP bulge as the library forms it: alpha Q_perp + gamma L x Q", e_bulge, 1e-40)
+report("KenLERP bulge alpha: its series' truncation (in eps of each precision) below 1/2", e_series, 0.5)
 report("Delta(tau) is perpendicular to the (world) screw axis direction", e_perp, 1e-40)
 report("KenLERP is left-invariant for any beta", e_kl, 1e-40)
 # DLB saturates outside [0,1]: angle -> pi + Omega

@@ -386,6 +386,7 @@ void staged_pair_loop(const Op& op, const In& a, const In& b, const T* t, const 
     constexpr std::size_t block = 64;
     static_assert(block % N == 0);
     alignas(64) T s[block], w[block], wd[block], tt[block], c[block], S[block], g[block];
+    alignas(64) T phi[Kernel::with_phi ? block : 1], sin_tp[Kernel::with_phi ? block : 1];
     bool fix[block];  // written only where any_fix[j / N]
     bool any_fix[block / N];
     for (std::size_t i0 = 0; i0 < n; i0 += block) {
@@ -410,6 +411,10 @@ void staged_pair_loop(const Op& op, const In& a, const In& b, const T* t, const 
             simd::store(c + j, k.c);
             simd::store(S + j, simd::negate_where(wj < T(0), k.S));  // as screw_scalars
             simd::store(g + j, k.g);
+            if constexpr (Kernel::with_phi) {
+                simd::store(phi + j, k.phi);
+                simd::store(sin_tp + j, k.sin_tp);
+            }
             any_fix[j / N] = simd::any(k.outside);
             if (any_fix[j / N]) {
                 for (std::size_t l = 0; l < N; ++l) fix[j + l] = simd::lane(k.outside, l);
@@ -425,7 +430,12 @@ void staged_pair_loop(const Op& op, const In& a, const In& b, const T* t, const 
             const Pose<Q> rb = scalar_pose(b.get(i));
             const shape_scalar_t<Q> wj = from_lanes<Q>(w[j]);
             const ScrewPrep<Q> p{wj, screw_q1(ra, rb, wj, tt[j]), s[j], wd[j]};  // screw_prepare's
-            const PowerScalars<T> k{c[j], S[j], g[j], false};
+            const PowerScalars<T> k{c[j],
+                                    S[j],
+                                    g[j],
+                                    false,
+                                    Kernel::with_phi ? phi[j] : T(0),
+                                    Kernel::with_phi ? sin_tp[j] : T(0)};
             out.set(i, to_dual_quaternion(
                            op.kernel.finish(ra, rb, p, k, tt[j], op.kernel.early(ra, rb, tt[j]))));
         }

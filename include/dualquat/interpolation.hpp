@@ -145,6 +145,7 @@ template <class Q, class L>
 struct NoEarly {};
 struct SclerpKernel {
     static constexpr bool with_dual = true;
+    static constexpr bool with_phi = false;  // finish() reads PowerScalars' phi and sin_tp
     template <class Q, class L>
     [[nodiscard]] DUALQUAT_INLINE NoEarly early(const Pose<Q>&, const Pose<Q>&,
                                                 const L&) const noexcept {
@@ -171,6 +172,7 @@ struct ChordEarly {
 
 struct SeplerpKernel : ChordEarly {
     static constexpr bool with_dual = false;
+    static constexpr bool with_phi = false;
     /// SEP, docs/math.md §5.1: the rotation of ScLERP, the chord's translation h = 1/2 t:
     /// d = (0, h) r.
     template <class Q, class L>
@@ -182,18 +184,50 @@ struct SeplerpKernel : ChordEarly {
     }
 };
 
+/// Half KenLERP's translation for |beta| > 2, h + beta/2 (t_ScLERP - t_SEP), the bulge formed
+/// without the difference (docs/math.md 5.4, bulge_scalars): beta multiplies its error.
+template <class Q, class L, class T>
+[[nodiscard]] DUALQUAT_INLINE Q kenlerp_far_half_translation(const Pose<Q>& a, const Pose<Q>& b,
+                                                             const ScrewPrep<Q>& p,
+                                                             const PowerScalars<L>& k, const L& t,
+                                                             const Q& h, T beta) noexcept {
+    using simd::select;
+    const BulgeScalars<L> bs = bulge_scalars(k.phi, p.s, t, k.sin_tp, k.c);
+    // s L = vec(r_B r_A*) (the relative rotation in world axes), signed as B' = sg B;
+    // 1/2 Q = 1/2 (t_B - t_A), the same for B and -B.
+    const Quaternion<L> sl = to_quaternion(half_translation(a.r, b.r));
+    const Quaternion<L> hq =
+        to_quaternion(Q(half_translation(b.r, b.d) - half_translation(a.r, a.d)));
+    const L one = simd::splat<L>(T(1));
+    const L s = select(p.s > T(0), p.s, one);
+    const L sign_over_s = simd::negate_where(to_lanes<Q>(p.w) < T(0), one) / s;
+    const L zero = simd::splat<L>(T(0));
+    const Vector3<L> l = {select(p.s > T(0), sl.x * sign_over_s, zero),
+                          select(p.s > T(0), sl.y * sign_over_s, zero),
+                          select(p.s > T(0), sl.z * sign_over_s, zero)};
+    const Vector3<L> q = vector_part(hq);
+    const Vector3<L> q_perp = q - dot(q, l) * l;
+    const Vector3<L> bulge = bs.alpha * q_perp + bs.gamma * cross(l, q);
+    const L bt = simd::splat<L>(beta);
+    return h + to_shape<Q>(Quaternion<L>{zero, bt * bulge.x, bt * bulge.y, bt * bulge.z});
+}
+
 template <class T>
 struct KenlerpKernel : ChordEarly {
     static constexpr bool with_dual = true;
+    static constexpr bool with_phi = true;
     T beta;
     /// KenLERP, docs/math.md §5.4. The rotation is shared, so the dual parts blend like the
     /// translations: 1/2 ((1 - beta) t_SEP + beta t_ScLERP) r = (1 - beta) 1/2 t_SEP r +
-    /// beta d_ScLERP.
+    /// beta d_ScLERP; beyond |beta| = 2, 1/2 (t_SEP + beta bulge) r.
     template <class Q, class L>
     [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
                                                  const ScrewPrep<Q>& p, const PowerScalars<L>& k,
                                                  const L& t, const Q& h) const noexcept {
         const Q real = screw_real(a, p, k);
+        if (detail::math::fabs(beta) > T(2)) {
+            return {real, pure_times(kenlerp_far_half_translation(a, b, p, k, t, h, beta), real)};
+        }
         const Q d_screw = screw_dual(a, b, p, k, t);
         const Q d_chord = pure_times(h, real);
         // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a

@@ -6,6 +6,7 @@
 /// near 0 (docs/math.md §4 and §7), over any lane type (detail/simd.hpp). Internal.
 
 #include <cmath>
+#include <cstddef>
 #include <type_traits>
 
 #include <dualquat/config.hpp>
@@ -62,6 +63,7 @@ template <class V>
 struct PowerScalars {
     V c, S, g;
     simd::mask_t<V> outside;
+    V phi, sin_tp;  // phi and sin(tau phi), for KenLERP's bulge (bulge_scalars below)
 };
 
 /// @param s |v| of X, @param w its scalar part (>= 0), @param wd the scalar of its dual part.
@@ -119,7 +121,92 @@ template <bool WithDual, class V>
             g = select(x < SeriesThreshold<T>::cancelling(), g_series, g);
         }
     }
-    return {sc.cos, S, g, sc.outside};
+    return {sc.cos, S, g, sc.outside, phi, sc.sin};
+}
+
+/// The bulge of KenLERP, t_ScLERP(tau) - t_SEP(tau) = alpha Q_perp + gamma L x Q (docs/math.md
+/// 5.4), for the relative rotation of half angle phi (in [0, pi/2], s = sin(phi)) about the world
+/// axis L, Q = t_B - t_A, Q_perp its part perpendicular to L:
+///   alpha = 1/2 (sin(n phi) / s - n), n = 2 tau - 1,     gamma = sin(tau phi) sin(m) / s,
+///   m = (tau - 1) phi.
+/// Both vanish at tau = 0 and tau = 1 for every phi, and like phi^2 and phi as phi -> 0: formed
+/// as written they cancel (alpha fully: sin(n phi) / s is n to first order), so
+///  - gamma = sin(tau phi) (tau - 1) (phi / s) sinc(m): products only, with m's own sine;
+///  - alpha, for |n phi| <= 3: with sinc(x) = F(x^2), alpha = 1/2 (n phi / s) (sinc(n phi) -
+///    sinc(phi)) = 2 (n phi)(tau phi)(tau - 1)(phi / s) F[u, v], u = (n phi)^2, v = phi^2
+///    (n^2 - 1 = 4 tau (tau - 1) exactly), and the divided difference
+///    F[u, v] = sum_{k >= 1} (-1)^k h_{k-1}(u, v) / (2k + 1)!, h_j(u, v) = sum_i u^i v^(j-i),
+///    alternating with terms below 1/6 and |F| >= 0.09 for u <= 9, v <= (pi/2)^2: 13 terms
+///    (double) or 8 (float) leave under eps / 2;
+///  - alpha, for |n phi| > 3: as written, sin(n phi) = sin(tau phi) cos m + cos(tau phi) sin m
+///    (|sin(n phi) / s| <= phi / (3 s) |n| <= 0.53 |n|: the subtraction loses at most 2 bits).
+/// @param sin_tp, cos_tp sin and cos of tau phi (power_scalars).
+template <class V>
+struct BulgeScalars {
+    V alpha, gamma;
+};
+/// (-1)^k / (2k + 1)!, k = 1 ... terms, of F[u, v] above (rounded once, from long double).
+template <class T>
+struct DividedSincSeries {
+    static constexpr std::size_t terms = std::is_same_v<T, float> ? 8 : 13;
+    T c[terms]{};
+    constexpr DividedSincSeries() noexcept {
+        long double ck = -1.0L / 6;
+        for (std::size_t k = 1; k <= terms; ++k) {
+            c[k - 1] = static_cast<T>(ck);
+            ck = -ck / static_cast<long double>((2 * k + 2) * (2 * k + 3));
+        }
+    }
+};
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE BulgeScalars<V> bulge_scalars(V phi, V s, V tau, V sin_tp,
+                                                            V cos_tp) noexcept {
+    using T = simd::value_t<V>;
+    using simd::select;
+    const V one = simd::splat<V>(T(1));
+    const V zero = simd::splat<V>(T(0));
+    const V tm1 = tau - T(1);
+    const V m = tm1 * phi;
+    SinCos<V> sm = sincos_reduced(m);
+    if constexpr (std::is_floating_point_v<V>) {
+        if (sm.outside) {
+            sm.sin = detail::math::sin(m);
+            sm.cos = detail::math::cos(m);
+        }
+    } else {
+        // |m| beyond the reduction range: |tau| is large, m is tau phi less one phi, and the
+        // difference formula has nothing to cancel (lanes beyond it in tau phi are the scalar
+        // function's already).
+        const V c2 = T(1) - s * s;
+        const V cos_phi = simd::sqrt(select(c2 > T(0), c2, zero));
+        sm.sin = select(sm.outside, sin_tp * cos_phi - cos_tp * s, sm.sin);
+        sm.cos = select(sm.outside, cos_tp * cos_phi + sin_tp * s, sm.cos);
+    }
+    const V phi_over_s = select(s > T(0), phi / select(s > T(0), s, one), one);
+    const V sinc_m = select(simd::abs(m) > T(0), sm.sin / select(simd::abs(m) > T(0), m, one), one);
+    const V gamma = sin_tp * (tm1 * phi_over_s * sinc_m);
+    const V np = (tau + tm1) * phi;  // n phi
+    // Direct: 1/2 (sin(n phi) / s - n), where s > 0 (|n phi| > 3 needs phi > 0).
+    const V sin_np = sin_tp * sm.cos + cos_tp * sm.sin;
+    V alpha = T(0.5) * (sin_np / select(s > T(0), s, one) - (tau + tm1));
+    const auto near = simd::abs(np) <= T(3);
+    if (simd::any(near)) {
+        constexpr DividedSincSeries<T> series{};
+        const V u = np * np;
+        const V v = phi * phi;
+        // F[u, v] = sum_k c_k h_{k-1}, h_j = u h_{j-1} + v^j, from the largest term.
+        V h = one;   // h_0
+        V vj = one;  // v^0
+        V f = zero;
+        for (std::size_t k = 0; k < series.terms; ++k) {
+            f = f + series.c[k] * h;
+            vj = vj * v;
+            h = u * h + vj;
+        }
+        const V alpha_series = T(2) * (np * (tau * phi)) * (tm1 * phi_over_s) * f;
+        alpha = select(near, alpha_series, alpha);
+    }
+    return {alpha, gamma};
 }
 
 }  // namespace DUALQUAT_ABI
