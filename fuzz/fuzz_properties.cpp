@@ -441,10 +441,13 @@ void extremes(const Checker<T>& c) {
     const int e = k % (2 * max_e - 16) - (max_e - 8);
     for (const std::size_t i : {0u, 1u, 2u, 4u, 5u, 6u, 8u, 9u, 10u}) m[i] = std::ldexp(m[i], e);
     c.check_pose(dq::from_matrix(m), c.a, "from_matrix of a uniformly scaled rotation", 4);
-    // Extrapolation far outside [0, 1] keeps a rotation unit. (sclerp's result is not checked
-    // here: a 10-minute run found float poses 1e6 from the origin whose extrapolation to
-    // t = 3.6e4 leaves a unit defect of 1.1e-5, the open part of issue 12 item 6.)
+    // Extrapolation far outside [0, 1] keeps the result unit (a 10-minute run found float poses
+    // 1e6 from the origin whose sclerp to t = 3.6e4 had r . d 1.1e-5 relative, before the second
+    // removal pass of interpolation.hpp's without_extrapolation_drift).
     const T far = T(1 + k % 1000) * T(37);
+    c.check_unit_sclerp(dq::sclerp(c.a, c.b, far), "sclerp extrapolated (t up to 3.7e4) is unit");
+    c.check_unit_sclerp(dq::kenlerp(c.a, c.b, far, c.beta),
+                        "kenlerp extrapolated (t up to 3.7e4) is unit");
     const dq::Quaternion<T> q = dq::slerp(c.a.real, c.a.real, far);
     c.check(std::fabs(real(dq::dot(q, q)) - 1), unit_tol<T>(), "slerp(r, r, t) for huge t is unit");
 }

@@ -356,6 +356,58 @@ TEST_SUITE("extrapolation drift, moderate t") {
     }
 }
 
+TEST_SUITE("extrapolation drift, far poses") {
+    TEST_CASE_TEMPLATE(
+        "extrapolating poses up to 1e6 from the origin to t = 3.7e4 leaves r . d at "
+        "rounding in every interpolator",
+        T, float, double) {
+        // Issue 12 item 6, found by fuzz_properties: the part of the dual part along r grows
+        // like t^2 w_d (w_d the rounding of the inputs' r . d); one removal pass left eps times
+        // it, 150 eps of the translation in float (kenlerp, beta = 2) and 52 eps (sclerp) on
+        // these pairs. Equal rotations (s = 0, the series path), relative angles 1e-3 and 1,
+        // translations 1 and 10^k apart; r . d relative to max(1, |t_A|, |t_B|, |t|) as is_unit()
+        // weighs it, and |r|^2 - 1 against the inputs' own defect.
+        real& w_rd = worst_error<T>("r . d / max(1, |t_A|, |t_B|, |t|) (eps), t up to 3.7e4");
+        real& w_n = worst_error<T>("||r|^2 - 1| beyond the inputs' (eps), t up to 3.7e4");
+        const real eps = static_cast<real>(std::numeric_limits<T>::epsilon());
+        const auto qdot = [](const ref::Quat& p, const ref::Quat& q) {
+            return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z;
+        };
+        Rng rng{0xd41f7};
+        for (int it = 0; it < 600; ++it) {
+            CAPTURE(it);
+            const double h = std::pow(10.0, rng.uniform(0.0, 6.0));
+            const ref::Quat ra = random_unit_quat(rng);
+            const double angle = it % 3 == 0 ? 0.0 : it % 3 == 1 ? 1e-3 : 1.0;
+            const ref::Quat rel = ref::axis_angle(random_direction(rng), static_cast<real>(angle));
+            const ref::Vec ta = random_vector(rng, h);
+            const ref::Vec tb = ta + random_vector(rng, it % 2 == 0 ? 1.0 : h);
+            const dq::DualQuaternion<T> a = ref::to<T>(ref::from_rt(ra, ta));
+            const dq::DualQuaternion<T> b = ref::to<T>(ref::from_rt(ra * rel, tb));
+            if (!dq::is_unit(a) || !dq::is_unit(b)) continue;  // float rounding of far poses
+            const T t = T(1 + it % 1000) * T(37) * (it % 4 == 3 ? T(-1) : T(1));
+            const real in_defect = std::fmax(std::fabs(qdot(ref::of(a.real), ref::of(a.real)) - 1),
+                                             std::fabs(qdot(ref::of(b.real), ref::of(b.real)) - 1));
+            const real scale = std::fmax(real(1), std::fmax(ref::norm(ta), ref::norm(tb)));
+            const dq::DualQuaternion<T> outs[] = {
+                dq::sclerp(a, b, t), dq::seplerp(a, b, t), dq::kenlerp(a, b, t, T(0.5)),
+                dq::kenlerp(a, b, t, T(2)), dq::kenlerp(a, b, t, T(30))};
+            for (const dq::DualQuaternion<T>& z : outs) {
+                const ref::Dq zr = ref::of(z);
+                const real e_rd = std::fabs(qdot(zr.r, zr.d)) /
+                                  std::fmax(scale, ref::norm(ref::translation(zr))) / eps;
+                const real e_n =
+                    std::fmax(real(0), std::fabs(qdot(zr.r, zr.r) - 1) - in_defect) / eps;
+                w_rd = worst(w_rd, e_rd);
+                w_n = worst(w_n, e_n);
+                CHECK(e_rd <= 1);
+                CHECK(e_n <= 4);
+                CHECK(dq::is_unit(z));
+            }
+        }
+    }
+}
+
 TEST_SUITE("kenlerp far from beta in [0, 1]") {
     TEST_CASE_TEMPLATE(
         "kenlerp's translation stays within a few eps of the 80-digit reference for "

@@ -119,12 +119,15 @@ template <class Q, class L>
 /// Extrapolation multiplies the rounding of the inputs' r . d by about |t| (a float sclerp of
 /// two poses 1 apart at t = 1e4: r . d = 6e-4 relative, rejected by the next call's
 /// precondition). Beyond |t| = 2 the component along r, which carries no transform
-/// (docs/math.md §2), is removed.
+/// (docs/math.md §2), is removed, in two passes as in normalize(): the part along r grows like
+/// t^2 w_d, w_d the rounding of the inputs' r . d (4.8e6 for float poses 2e5 from the origin at
+/// t = 3.5e4), and one pass leaves eps times it (r . d = 0.4, 1e-5 relative; the second pass
+/// leaves eps |d|).
 template <class Q, class L>
 [[nodiscard]] DUALQUAT_INLINE Q without_extrapolation_drift(const Q& r, const Q& d,
                                                             const L& t) noexcept {
     const auto far = simd::abs(t) > simd::value_t<L>(2);
-    return simd::any(far) ? remove_along(r, d, far) : d;
+    return simd::any(far) ? remove_along(r, remove_along(r, d, far), far) : d;
 }
 
 /// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the
@@ -236,7 +239,9 @@ struct KenlerpKernel : ChordEarly {
         const shape_scalar_t<Q> screw_weight = from_lanes<Q>(simd::splat<L>(beta));
         const shape_scalar_t<Q> drift = screw_weight * dot4(real, d_screw);
         const shape_scalar_t<Q> chord_weight = from_lanes<Q>(simd::splat<L>(T(1) - beta));
-        return {real, (chord_weight * d_chord + screw_weight * d_screw) - drift * real};
+        return {real,
+                without_extrapolation_drift(
+                    real, (chord_weight * d_chord + screw_weight * d_screw) - drift * real, t)};
     }
 };
 
