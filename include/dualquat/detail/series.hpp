@@ -124,6 +124,27 @@ template <bool WithDual, class V>
     return {sc.cos, S, g, sc.outside, phi, sc.sin};
 }
 
+/// alpha and gamma of bulge_scalars() below.
+template <class V>
+struct BulgeScalars {
+    V alpha, gamma;
+};
+
+/// (-1)^k / (2k + 1)!, k = 1 ... terms: the coefficients of bulge_scalars()' F[u, v] (rounded
+/// once, from long double).
+template <class T>
+struct DividedSincSeries {
+    static constexpr std::size_t terms = std::is_same_v<T, float> ? 8 : 13;
+    T c[terms]{};
+    constexpr DividedSincSeries() noexcept {
+        long double ck = -1.0L / 6;
+        for (std::size_t k = 1; k <= terms; ++k) {
+            c[k - 1] = static_cast<T>(ck);
+            ck = -ck / static_cast<long double>((2 * k + 2) * (2 * k + 3));
+        }
+    }
+};
+
 /// The bulge of KenLERP, t_ScLERP(tau) - t_SEP(tau) = alpha Q_perp + gamma L x Q (docs/math.md
 /// 5.4), for the relative rotation of half angle phi (in [0, pi/2], s = sin(phi)) about the world
 /// axis L, Q = t_B - t_A, Q_perp its part perpendicular to L:
@@ -137,27 +158,11 @@ template <bool WithDual, class V>
 ///    (n^2 - 1 = 4 tau (tau - 1) exactly), and the divided difference
 ///    F[u, v] = sum_{k >= 1} (-1)^k h_{k-1}(u, v) / (2k + 1)!, h_j(u, v) = sum_i u^i v^(j-i),
 ///    alternating with terms below 1/6 and |F| >= 0.09 for u <= 9, v <= (pi/2)^2: 13 terms
-///    (double) or 8 (float) leave under eps / 2;
+///    (double) or 8 (float) leave under eps / 10 (tools/check_math.py);
 ///  - alpha, for |n phi| > 3: as written, sin(n phi) = sin(tau phi) cos m + cos(tau phi) sin m
 ///    (|sin(n phi) / s| <= phi / (3 s) |n| <= 0.53 |n|: the subtraction loses at most 2 bits).
-/// @param sin_tp, cos_tp sin and cos of tau phi (power_scalars).
-template <class V>
-struct BulgeScalars {
-    V alpha, gamma;
-};
-/// (-1)^k / (2k + 1)!, k = 1 ... terms, of F[u, v] above (rounded once, from long double).
-template <class T>
-struct DividedSincSeries {
-    static constexpr std::size_t terms = std::is_same_v<T, float> ? 8 : 13;
-    T c[terms]{};
-    constexpr DividedSincSeries() noexcept {
-        long double ck = -1.0L / 6;
-        for (std::size_t k = 1; k <= terms; ++k) {
-            c[k - 1] = static_cast<T>(ck);
-            ck = -ck / static_cast<long double>((2 * k + 2) * (2 * k + 3));
-        }
-    }
-};
+/// @param sin_tp sin(tau phi), from power_scalars
+/// @param cos_tp cos(tau phi), from power_scalars
 template <class V>
 [[nodiscard]] DUALQUAT_INLINE BulgeScalars<V> bulge_scalars(V phi, V s, V tau, V sin_tp,
                                                             V cos_tp) noexcept {
