@@ -127,7 +127,12 @@ template <class Q, class L>
 [[nodiscard]] DUALQUAT_INLINE Q without_extrapolation_drift(const Q& r, const Q& d,
                                                             const L& t) noexcept {
     const auto far = simd::abs(t) > simd::value_t<L>(2);
-    return simd::any(far) ? remove_along(r, remove_along(r, d, far), far) : d;
+    if (!simd::any(far)) {
+        return d;
+    }
+    Q once = remove_along(r, d, far);
+    shape_opaque(once);  // -ffast-math would fold the second pass into the first
+    return remove_along(r, once, far);
 }
 
 /// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the

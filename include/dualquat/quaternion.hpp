@@ -59,6 +59,12 @@ template <class V>
 #endif
     return m;
 }
+/// q opaque to the optimizer (simd::opaque): -ffast-math neither reassociates across it nor
+/// folds a second projection pass into the first.
+template <class V>
+DUALQUAT_INLINE void shape_opaque(Quaternion<V>& q) noexcept {
+    simd::opaque(q.w), simd::opaque(q.x), simd::opaque(q.y), simd::opaque(q.z);
+}
 /// The components summed pairwise, (w + y) + (x + z): the order every shape uses, so that the
 /// same dot product rounds alike in registers and in lanes.
 template <class V>

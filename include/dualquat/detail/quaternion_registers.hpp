@@ -93,6 +93,11 @@ struct shape_traits<RegQuat<T>> {
 };
 
 template <class T>
+DUALQUAT_INLINE void shape_opaque(RegQuat<T>& q) noexcept {
+    simd::each<RegQuat<T>::regs>([&](auto i) DUALQUAT_LAMBDA_INLINE { simd::reg_opaque(q.p[i]); });
+}
+
+template <class T>
 [[nodiscard]] DUALQUAT_INLINE RegScalar<T> shape_sqrt(RegScalar<T> s) noexcept {
     return {simd::reg_sqrt(s.v)};
 }
