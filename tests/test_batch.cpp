@@ -161,11 +161,6 @@ using dualquat_test::reference::parse_exact;
 const std::vector<RefCase>& ref_cases() { return dualquat_test::reference::data().cases; }
 
 template <class T>
-DQ<T> dq_at(const RefCase& c, std::size_t o) {
-    const auto p = [&](std::size_t k) { return parse_exact<T>(c.in.at(o + k)); };
-    return {{p(0), p(1), p(2), p(3)}, {p(4), p(5), p(6), p(7)}};
-}
-template <class T>
 const char* prec_name() {
     return std::is_same_v<T, float> ? "f32" : "f64";
 }
@@ -231,8 +226,8 @@ std::map<std::string, InterpolationBatch<T>> interpolation_batches(const std::st
             }
         }
         for (const RefCase* c : bt.cases) {
-            bt.a.push_back(dq_at<T>(*c, 0));
-            bt.b.push_back(dq_at<T>(*c, 8));
+            bt.a.push_back(dualquat_test::reference::dual_quaternion_at<T>(*c, 0));
+            bt.b.push_back(dualquat_test::reference::dual_quaternion_at<T>(*c, 8));
             bt.t.push_back(parse_exact<T>(c->in.at(16)));
         }
     }
@@ -483,7 +478,7 @@ TEST_SUITE("batch") {
         for (const RefCase& c : ref_cases()) {
             if (c.op == "normalize" && c.prec == prec_name<T>()) {
                 cases.push_back(&c);
-                in.push_back(dq_at<T>(c, 0));
+                in.push_back(dualquat_test::reference::dual_quaternion_at<T>(c, 0));
             }
         }
         REQUIRE(in.size() > 100);
@@ -514,7 +509,7 @@ TEST_SUITE("batch") {
         for (const RefCase& c : ref_cases()) {
             if (c.op == "transform_point" && c.prec == prec_name<T>()) {
                 cases.push_back(&c);
-                poses.push_back(dq_at<T>(c, 0));
+                poses.push_back(dualquat_test::reference::dual_quaternion_at<T>(c, 0));
                 points.push_back(
                     {parse_exact<T>(c.in[8]), parse_exact<T>(c.in[9]), parse_exact<T>(c.in[10])});
             }

@@ -436,14 +436,8 @@ TEST_SUITE("kenlerp far from beta in [0, 1]") {
             }
             CAPTURE(c.lineno);
             CAPTURE(c.cat);
-            const auto z = [&](std::size_t at) {
-                dq::DualQuaternion<T> q{};
-                T* f[8] = {&q.real.w, &q.real.x, &q.real.y, &q.real.z,
-                           &q.dual.w, &q.dual.x, &q.dual.y, &q.dual.z};
-                for (std::size_t i = 0; i < 8; ++i) *f[i] = rc::parse_exact<T>(c.in.at(at + i));
-                return q;
-            };
-            const dq::DualQuaternion<T> a = z(0), b = z(8);
+            const dq::DualQuaternion<T> a = rc::dual_quaternion_at<T>(c, 0);
+            const dq::DualQuaternion<T> b = rc::dual_quaternion_at<T>(c, 8);
             const T t = rc::parse_exact<T>(c.in.at(16));
             const T beta = rc::parse_exact<T>(c.in.at(17));
             const ref::Dq want = {{c.out[0], c.out[1], c.out[2], c.out[3]},

@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <dualquat/dual_quaternion.hpp>
+
 #ifndef DUALQUAT_REFERENCE_DIR
 #error "DUALQUAT_REFERENCE_DIR (path of tests/reference, a string literal) must be defined"
 #endif
@@ -141,6 +143,13 @@ T parse_exact(const std::string& s) {
         throw std::runtime_error("bad input number '" + s + "'");
     }
     return v;
+}
+
+/// The dual quaternion of inputs o ... o + 7 (real w, x, y, z, then dual), exactly as written.
+template <class T>
+dualquat::DualQuaternion<T> dual_quaternion_at(const Case& c, std::size_t o) {
+    const auto p = [&](std::size_t k) { return parse_exact<T>(c.in.at(o + k)); };
+    return {{p(0), p(1), p(2), p(3)}, {p(4), p(5), p(6), p(7)}};
 }
 
 }  // namespace dualquat_test::reference

@@ -18,6 +18,7 @@
 /// - sin, cos on |r| <= pi/4: 6 and 5 terms (double, 1.1e-17 and 9.3e-17), 3 and 3 (float).
 
 #include <cmath>
+#include <type_traits>
 
 #include <dualquat/config.hpp>
 #include <dualquat/detail/simd.hpp>
@@ -153,13 +154,17 @@ template <class V>
     return out;
 }
 
-/// sin(x) and cos(x) of one value: sincos_reduced, and <cmath> for |x| beyond its limit or NaN.
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE SinCos<T> sincos(T x) noexcept {
-    SinCos<T> r = sincos_reduced(x);
-    if (r.outside) {
-        r.sin = detail::math::sin(x);
-        r.cos = detail::math::cos(x);
+/// sin(x) and cos(x): sincos_reduced; for one value, <cmath> beyond its limit or for NaN (and
+/// `outside` false); for a pack, the lanes beyond it stay flagged for the caller.
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE SinCos<V> sincos(V x) noexcept {
+    SinCos<V> r = sincos_reduced(x);
+    if constexpr (std::is_floating_point_v<V>) {
+        if (r.outside) {
+            r.sin = detail::math::sin(x);
+            r.cos = detail::math::cos(x);
+            r.outside = false;
+        }
     }
     return r;
 }

@@ -76,14 +76,7 @@ template <bool WithDual, class V>
     using simd::select;
     const V phi = atan2_first_quadrant(s, w);
     const V tp = tau * phi;
-    SinCos<V> sc = sincos_reduced(tp);
-    if constexpr (std::is_floating_point_v<V>) {
-        if (sc.outside) {
-            sc.sin = detail::math::sin(tp);
-            sc.cos = detail::math::cos(tp);
-            sc.outside = false;
-        }
-    }
+    const SinCos<V> sc = sincos(tp);
     const V one = simd::splat<V>(T(1));
     const V inv_s = T(1) / select(s > T(0), s, one);  // only used where s > 0 (below)
     // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
@@ -172,13 +165,8 @@ template <class V>
     const V zero = simd::splat<V>(T(0));
     const V tm1 = tau - T(1);
     const V m = tm1 * phi;
-    SinCos<V> sm = sincos_reduced(m);
-    if constexpr (std::is_floating_point_v<V>) {
-        if (sm.outside) {
-            sm.sin = detail::math::sin(m);
-            sm.cos = detail::math::cos(m);
-        }
-    } else {
+    SinCos<V> sm = sincos(m);
+    if constexpr (!std::is_floating_point_v<V>) {
         // |m| beyond the reduction range: |tau| is large, m is tau phi less one phi, and the
         // difference formula has nothing to cancel (lanes beyond it in tau phi are the scalar
         // function's already).
