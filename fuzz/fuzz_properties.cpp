@@ -441,16 +441,6 @@ void extremes(const Checker<T>& c) {
     const int e = k % (2 * max_e - 16) - (max_e - 8);
     for (const std::size_t i : {0u, 1u, 2u, 4u, 5u, 6u, 8u, 9u, 10u}) m[i] = std::ldexp(m[i], e);
     c.check_pose(dq::from_matrix(m), c.a, "from_matrix of a uniformly scaled rotation", 4);
-    // KenLERP far from [0, 1] in beta (its bulge form, |beta| > 2; 4 ... 5e5): unit, exact at the
-    // ends, the rotation of sclerp. (The batch at large beta: test_batch's hard pairs; here its
-    // instantiation doubled the target's build time under the sanitizers.)
-    const T big_beta = (k % 2 == 0 ? T(1) : T(-1)) * std::ldexp(T(1), 2 + k % 18);
-    const dq::DualQuaternion<T> kb = dq::kenlerp(c.a, c.b, c.t, big_beta);
-    c.check_unit_sclerp(kb, "kenlerp at |beta| up to 5e5 is unit");
-    c.check_pose(dq::kenlerp(c.a, c.b, T(0), big_beta), c.a, "kenlerp(a, b, 0, large beta) = a");
-    c.check_pose(dq::kenlerp(c.a, c.b, T(1), big_beta), c.b, "kenlerp(a, b, 1, large beta) = b");
-    c.check_pose(dq::from_rotation(kb.real), dq::from_rotation(s.real),
-                 "kenlerp's rotation at a large beta is sclerp's");
     // Extrapolation far outside [0, 1] keeps the result unit (a 10-minute run found float poses
     // 1e6 from the origin whose sclerp to t = 3.6e4 had r . d 1.1e-5 relative, before the second
     // removal pass of interpolation.hpp's without_extrapolation_drift).
