@@ -153,235 +153,6 @@ DUALQUAT_INLINE void store3(const Vec3Out<T>& s, std::size_t i, const Vector3<T>
 #endif
 /// @endcond
 
-/// Vertex i's influences: bone indices (clamped into the palette, so that with checks off a bad
-/// index reads a wrong bone, never outside the palette), weights, the pivot (the first influence
-/// of the largest weight, docs/math.md §8.1: |b_r| >= max w_j) and the sum of the weights.
-template <std::size_t K, class I, class T>
-struct VertexInfluences {
-    std::size_t bone[K];
-    T w[K];
-    std::size_t pivot_bone;
-    T pivot_w;
-    T total;
-};
-template <std::size_t K, class I, class T>
-[[nodiscard]] DUALQUAT_INLINE VertexInfluences<K, I, T> load_influences(const Influences<I, T>& inf,
-                                                                        std::size_t i,
-                                                                        std::size_t bones) {
-    const I* idx = element(inf.indices, inf.index_stride, i);
-    const T* w = element(inf.weights, inf.weight_stride, i);
-    VertexInfluences<K, I, T> v{};
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 0; j < K; ++j) {
-        // cppcheck 2.10 reports this store as unread (unreadVariable); v.w is read below.
-        // cppcheck-suppress unreadVariable
-        v.w[j] = w[j];
-        const auto b = static_cast<std::size_t>(idx[j]);
-        DUALQUAT_ASSERT(b < bones,
-                        "batch::skin: a bone index is outside the palette; check the "
-                        "mesh with batch::try_check_influences()");
-        v.bone[j] = b < bones ? b : bones - 1;
-    }
-    v.pivot_bone = v.bone[0];
-    v.pivot_w = v.w[0];
-    v.total = v.w[0];
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const bool larger = v.w[j] > v.pivot_w;
-        v.pivot_bone = larger ? v.bone[j] : v.pivot_bone;
-        v.pivot_w = larger ? v.w[j] : v.pivot_w;
-        v.total = v.total + v.w[j];
-    }
-    return v;
-}
-
-// ---- the per-vertex math, written once over the arithmetic type A (the scalar T here).
-
-/// The few operations the per-vertex formulas need beyond + - *, for one vertex (A = T) or one
-/// vertex per lane (A a pack of detail/simd.hpp).
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE A reciprocal_sqrt(const A& x) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    return simd::value_t<A>(1) / simd::sqrt(x);  // both correctly rounded
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE A select_equal(const A& a, const A& b, const A& if_equal,
-                                             const A& otherwise) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    return simd::select(simd::mask_and(a <= b, a >= b), if_equal, otherwise);
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE A splat_as(const A& /*type*/, double x) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    return simd::splat<A>(static_cast<simd::value_t<A>>(x));  // small integers only (exact)
-}
-
-#if DUALQUAT_SIMD
-/// Four float lanes (detail/simd.hpp): one vertex per lane, for the formulas above.
-using Lanes4 = ::dualquat::detail::simd::Pack<float, 16, 1>;
-using Reg4 = ::dualquat::detail::simd::reg_t<float, 16>;
-[[nodiscard]] DUALQUAT_INLINE Lanes4 lanes4(float a, float b, float c, float d) noexcept {
-    return {{Reg4{a, b, c, d}}};
-}
-#endif
-
-/// The vertex's pose: the blend() of its bones (docs/math.md §6, §8.1),
-/// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the pivot zp (the bone of the
-/// largest weight), in influence order, then c = b / |b_r|: with it the point and rotation
-/// formulas below give the transform of normalize(b) (the part of b_d along b_r, which
-/// normalize() removes, drops out of both). Where the pivot's weight is the whole sum (every
-/// other weight 0, or below rounding against it) the blend is that bone, and the bone itself is
-/// returned: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
-/// renormalization would change only the bone's own rounding). Written once over the arithmetic
-/// type A: one vertex (A = T) or one vertex per lane (a SIMD pack).
-template <std::size_t K, class A, class PoseOf>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_pose(const PoseOf& bone, const A (&w)[K],
-                                                        const DualQuaternion<A>& zp,
-                                                        const A& pivot_w, const A& total) noexcept {
-    // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
-    const DualQuaternion<A> z0 = bone(0);
-    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * w[0]), z0);
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const DualQuaternion<A> z = bone(j);
-        accumulate(b, A(hemisphere_sign(z.real, zp.real) * w[j]), z);
-    }
-    const A inv = reciprocal_sqrt(b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
-                                  b.real.z * b.real.z);
-    const auto pick = [&](const A& one_bone, const A& blended) {
-        return select_equal(total, pivot_w, one_bone, inv * blended);
-    };
-    return {{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
-             pick(zp.real.z, b.real.z)},
-            {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
-             pick(zp.dual.z, b.dual.z)}};
-}
-
-/// R(c) p + t and R(c_r) n: transform_point() and rotate(), for one vertex or for lanes (the
-/// library's formulas are written for both).
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_point(const DualQuaternion<A>& c,
-                                                  const Vector3<A>& p) noexcept {
-    return transform_point(c, p);
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> dq_rotate(const Quaternion<A>& r,
-                                                   const Vector3<A>& n) noexcept {
-    return rotate(r, n);
-}
-
-/// One vertex: its bones, then dq_pose().
-template <std::size_t K, class A, class I>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_vertex_pose(
-    const DualQuaternion<A>* palette, const VertexInfluences<K, I, A>& v) noexcept {
-    return dq_pose<K>([&](std::size_t j) { return palette[v.bone[j]]; }, v.w, palette[v.pivot_bone],
-                      v.pivot_w, v.total);
-}
-
-/// The blended 3x4 matrix sum_j w_j M_j (LBS).
-template <std::size_t K, class A, class I>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> matrix_sum(const Matrix3x4<A>* palette,
-                                                      const VertexInfluences<K, I, A>& v) noexcept {
-    Matrix3x4<A> m;
-    const Matrix3x4<A>& m0 = palette[v.bone[0]];
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 12; ++e) {
-        m[e] = v.w[0] * m0[e];
-    }
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const Matrix3x4<A>& mj = palette[v.bone[j]];
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t e = 0; e < 12; ++e) {
-            m[e] = m[e] + v.w[j] * mj[e];
-        }
-    }
-    return m;
-}
-/// The same of column-major 4x4 matrices, read as 3x4 (the last row is ignored).
-template <std::size_t K, class A, class I>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> matrix_sum(const std::array<A, 16>* palette,
-                                                      const VertexInfluences<K, I, A>& v) noexcept {
-    // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
-    Matrix3x4<A> m;
-    const std::array<A, 16>& m0 = palette[v.bone[0]];
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 12; ++e) {
-        m[e] = v.w[0] * m0[4 * (e % 4) + e / 4];
-    }
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const std::array<A, 16>& mj = palette[v.bone[j]];
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t e = 0; e < 12; ++e) {
-            m[e] = m[e] + v.w[j] * mj[4 * (e % 4) + e / 4];
-        }
-    }
-    return m;
-}
-
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> affine_point(const Matrix3x4<A>& m,
-                                                      const Vector3<A>& p) noexcept {
-    return {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3],
-            m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
-            m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> affine_vector(const Matrix3x4<A>& m,
-                                                       const Vector3<A>& n) noexcept {
-    return {m[0] * n.x + m[1] * n.y + m[2] * n.z, m[4] * n.x + m[5] * n.y + m[6] * n.z,
-            m[8] * n.x + m[9] * n.y + m[10] * n.z};
-}
-
-/// The blended scale/shear S = sum_j (w_j / W) S_j (column-major 3x3; W = sum_j w_j, so that
-/// like the DLB phase it depends only on the weights' ratios). Where the pivot's weight is W
-/// (one bone), that bone's S_j itself, as for the pose.
-template <std::size_t K, class A, class I>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> scale_sum(const Matrix3x3<A>* palette,
-                                                     const VertexInfluences<K, I, A>& v) noexcept {
-    if (v.total == v.pivot_w) {
-        return palette[v.pivot_bone];
-    }
-    Matrix3x3<A> s;
-    const Matrix3x3<A>& s0 = palette[v.bone[0]];
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 9; ++e) {
-        s[e] = v.w[0] * s0[e];
-    }
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        const Matrix3x3<A>& sj = palette[v.bone[j]];
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t e = 0; e < 9; ++e) {
-            s[e] = s[e] + v.w[j] * sj[e];
-        }
-    }
-    const A inv = A(1) / v.total;
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 9; ++e) {
-        s[e] = inv * s[e];
-    }
-    return s;
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> apply3(const Matrix3x3<A>& s,
-                                                const Vector3<A>& p) noexcept {
-    return {s[0] * p.x + s[3] * p.y + s[6] * p.z, s[1] * p.x + s[4] * p.y + s[7] * p.z,
-            s[2] * p.x + s[5] * p.y + s[8] * p.z};
-}
-/// cof(S) n / |cof(S) n|, cof(S) = det(S) S^-T: the normal under x -> S x (docs/math.md §9), for
-/// det S > 0 (a zero result stays zero).
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE Vector3<A> cofactor_normal(const Matrix3x3<A>& s,
-                                                         const Vector3<A>& n) noexcept {
-    // Columns c0, c1, c2 of S: cof(S) has the columns c1 x c2, c2 x c0, c0 x c1.
-    const Vector3<A> c0{s[0], s[1], s[2]}, c1{s[3], s[4], s[5]}, c2{s[6], s[7], s[8]};
-    const Vector3<A> m = n.x * cross(c1, c2) + n.y * cross(c2, c0) + n.z * cross(c0, c1);
-    const A len2 = dot(m, m);
-    return len2 > A(0) ? (A(1) / ::dualquat::detail::math::sqrt(len2)) * m : m;
-}
-
 /// What one call transforms, per vertex.
 struct Present {
     bool normals, tangents;
@@ -456,160 +227,519 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
     with_k(influences.k, loop);
 }
 
+// ---- a block of L vertices: their influences, one array per influence, lane l for vertex i + l
+// (L = 1: one vertex; L > 1: one vertex per lane of a SIMD pack).
+
+/// The block's influences: bone indices (clamped into the palette, so that with checks off a bad
+/// index reads a wrong bone, never outside the palette), weights, the pivot (the first influence
+/// of the largest weight, docs/math.md §8.1: |b_r| >= max w_j) and the sum of the weights.
+template <std::size_t K, std::size_t L, class T>
+struct BlockInfluences {
+    std::size_t bone[K][L];
+    alignas(32) T w[K][L];
+    alignas(32) T pivot_w[L];
+    alignas(32) T total[L];
+    std::size_t pivot_bone[L];
+};
+template <std::size_t K, std::size_t L, class I, class T>
+DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
+                                     BlockInfluences<K, L, T>& v) {
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t l = 0; l < L; ++l) {
+        const I* idx = element(inf.indices, inf.index_stride, i + l);
+        const T* w = element(inf.weights, inf.weight_stride, i + l);
+        std::size_t pivot = 0;
+        T pivot_w{}, total{};
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 0; j < K; ++j) {
+            const auto b = static_cast<std::size_t>(idx[j]);
+            DUALQUAT_ASSERT(b < bones,
+                            "batch::skin: a bone index is outside the palette; check the "
+                            "mesh with batch::try_check_influences()");
+            const std::size_t clamped = b < bones ? b : bones - 1;
+            const T wj = w[j];
+            v.bone[j][l] = clamped;
+            v.w[j][l] = wj;
+            // Without a branch (the weights' order is data: a mispredicted branch a vertex
+            // costs more than the rest of the bookkeeping).
+            const bool larger = j == 0 || wj > pivot_w;
+            pivot ^= (pivot ^ clamped) & (std::size_t{0} - static_cast<std::size_t>(larger));
+            pivot_w = larger ? wj : pivot_w;
+            total = j == 0 ? wj : total + wj;
+        }
+        v.pivot_bone[l] = pivot;
+        v.pivot_w[l] = pivot_w;
+        v.total[l] = total;
+    }
+}
+
+/// A column-major 4x4 read as the 3x4 it ends in (the last row is ignored).
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> as3x4(const std::array<A, 16>& m) noexcept {
+    // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
+    return {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]};
+}
+
+// ---- values in lanes: lane l of a lane value belongs to vertex i + l. A = T for one vertex.
+
+/// How a block of lanes_of<A> vertices reads its values: `from(x)` makes an A from an array of
+/// one value per lane, `fetch(p)` the bone p(l) of each lane (a pose or a matrix, component by
+/// component in lanes), `load`/`store` a 3-vector stream's vertices. One vertex: plain copies.
+template <class A>
+struct Lanes {
+    static constexpr std::size_t count = 1;
+    [[nodiscard]] static DUALQUAT_INLINE A from(const A (&x)[1]) noexcept { return x[0]; }
+    template <class P, class PtrOf>
+    [[nodiscard]] static DUALQUAT_INLINE decltype(auto) fetch(const PtrOf& ptr_of) noexcept {
+        if constexpr (std::is_same_v<P, std::array<A, 16>>) {
+            return as3x4(*ptr_of(0));
+        } else {
+            return static_cast<const P&>(*ptr_of(0));  // the bone in place: no copy
+        }
+    }
+    [[nodiscard]] static DUALQUAT_INLINE Vector3<A> load(const Vec3Stream<A>& s,
+                                                         std::size_t i) noexcept {
+        return load3(s, i);
+    }
+    static DUALQUAT_INLINE void store(const Vec3Out<A>& s, std::size_t i,
+                                      const Vector3<A>& x) noexcept {
+        store3(s, i, x);
+    }
+};
+
 #if DUALQUAT_SIMD
 /// @cond INTERNAL
 #define DUALQUAT_SKIN_LANES 1
 /// @endcond
-/// The poses of four vertices' bones in lanes: lane l of z[c] is component c of pose(l): two
-/// 4x4 transpositions.
-template <class PoseOf>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<Lanes4> gather4(const PoseOf& pose_of) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    const auto row = [&](std::size_t l, std::size_t half) {
-        return simd::reg_load<Reg4>(
-            static_cast<const unsigned char*>(static_cast<const void*>(&pose_of(l).real.w)) +
-            16 * half);
-    };
-    const auto transpose = [](Reg4 r0, Reg4 r1, Reg4 r2, Reg4 r3) {
-        const Reg4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
-        const Reg4 t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
-        const Reg4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
-        const Reg4 t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
-        return Quaternion<Lanes4>{{{__builtin_shufflevector(t0, t2, 0, 1, 4, 5)}},
-                                  {{__builtin_shufflevector(t0, t2, 2, 3, 6, 7)}},
-                                  {{__builtin_shufflevector(t1, t3, 0, 1, 4, 5)}},
-                                  {{__builtin_shufflevector(t1, t3, 2, 3, 6, 7)}}};
-    };
-    return {transpose(row(0, 0), row(1, 0), row(2, 0), row(3, 0)),
-            transpose(row(0, 1), row(1, 1), row(2, 1), row(3, 1))};
+namespace lanes {
+namespace simd = ::dualquat::detail::simd;
+using Reg4 = simd::reg_t<float, 16>;
+
+/// 8 vertices per block with AVX (one 32-byte register per value), else 4 (SSE).
+#if defined(__AVX__)
+inline constexpr std::size_t bytes = 32;
+#else
+inline constexpr std::size_t bytes = 16;
+#endif
+using Pack = simd::Pack<float, bytes, 1>;
+using Reg = simd::reg_t<float, bytes>;
+inline constexpr std::size_t count = bytes / sizeof(float);
+
+[[nodiscard]] DUALQUAT_INLINE Reg4 load4(const float* p) noexcept {
+    Reg4 r;
+    std::memcpy(&r, p, sizeof r);
+    return r;
+}
+using Pair = simd::reg_t<double, 16>;  // 8 bytes (x, y) moved as one
+/// x, y, z and a 0 (the last lane of a block: the 4 bytes after z may be outside the stream).
+[[nodiscard]] DUALQUAT_INLINE Reg4 load3(const float* p) noexcept {
+    double xy;
+    std::memcpy(&xy, p, sizeof xy);
+    const Reg4 lo = __builtin_bit_cast(Reg4, Pair{xy, 0.0});
+    const Reg4 hi{p[2], 0.0f, 0.0f, 0.0f};
+    return __builtin_shufflevector(lo, hi, 0, 1, 4, 5);
+}
+/// x, y, z of r to p (12 bytes: what follows z is kept).
+DUALQUAT_INLINE void store3(float* p, const Reg4& r) noexcept {
+    const double xy = __builtin_bit_cast(Pair, r)[0];
+    std::memcpy(p, &xy, sizeof xy);
+    p[2] = r[2];
 }
 
-[[nodiscard]] DUALQUAT_INLINE Vector3<Lanes4> load3x4(const Vec3Stream<float>& s,
-                                                      std::size_t i) noexcept {
-    const float* a = element(s.data, s.stride, i);
-    const float* b = element(s.data, s.stride, i + 1);
-    const float* c = element(s.data, s.stride, i + 2);
-    const float* d = element(s.data, s.stride, i + 3);
-    return {lanes4(a[0], b[0], c[0], d[0]), lanes4(a[1], b[1], c[1], d[1]),
-            lanes4(a[2], b[2], c[2], d[2])};
+/// The 4x4 transposition, per 16-byte half with AVX: lane l of out[c] is element c of row l (the
+/// rows of lanes 0..3 and, with AVX, 4..7, in the halves of in[l % 4]). Its own inverse.
+[[nodiscard]] DUALQUAT_INLINE std::array<Reg, 4> transpose(const Reg& r0, const Reg& r1,
+                                                           const Reg& r2, const Reg& r3) noexcept {
+#if defined(__AVX__)
+    const Reg t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);
+    const Reg t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);
+    const Reg t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
+    const Reg t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
+    return {__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13),
+            __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15),
+            __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13),
+            __builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15)};
+#else
+    const Reg t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
+    const Reg t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
+    const Reg t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
+    const Reg t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
+    return {
+        __builtin_shufflevector(t0, t2, 0, 1, 4, 5), __builtin_shufflevector(t0, t2, 2, 3, 6, 7),
+        __builtin_shufflevector(t1, t3, 0, 1, 4, 5), __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
+#endif
 }
-DUALQUAT_INLINE void store3x4(const Vec3Out<float>& s, std::size_t i,
-                              const Vector3<Lanes4>& x) noexcept {
+
+/// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane.
+template <class RowOf>
+[[nodiscard]] DUALQUAT_INLINE std::array<Reg, 4> columns(const RowOf& row) noexcept {
+#if defined(__AVX__)
+    const auto both = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+        return Reg(__builtin_shufflevector(row(l), row(l + 4), 0, 1, 2, 3, 4, 5, 6, 7));
+    };
+    return transpose(both(0), both(1), both(2), both(3));
+#else
+    return transpose(row(0), row(1), row(2), row(3));
+#endif
+}
+/// The inverse: row l of the result = (c0[l], c1[l], c2[l], c3[l]), passed to put(l, row).
+template <class Put>
+DUALQUAT_INLINE void rows(const Reg& c0, const Reg& c1, const Reg& c2, const Reg& c3,
+                          const Put& put) noexcept {
+    const std::array<Reg, 4> t = transpose(c0, c1, c2, c3);
     for (std::size_t l = 0; l < 4; ++l) {
-        float* o = element(s.data, s.stride, i + l);
-        o[0] = x.x.p[0][l];
-        o[1] = x.y.p[0][l];
-        o[2] = x.z.p[0][l];
+#if defined(__AVX__)
+        put(l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
+        put(l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
+#else
+        put(l, t[l]);
+#endif
     }
 }
+[[nodiscard]] DUALQUAT_INLINE Pack pack(const Reg& r) noexcept { return {{r}}; }
 
-/// Four vertices i..i+3 in lanes: the same dq_pose(), dq_point() and dq_rotate() as one vertex.
-template <std::size_t K, class I>
-DUALQUAT_INLINE void skin_dq_lanes(const DualQuaternion<float>* palette,
-                                   const Influences<I, float>& inf, const SkinInput<float>& in,
-                                   const SkinOutput<float>& out, std::size_t bones, std::size_t i,
-                                   Present has) {
-    const VertexInfluences<K, I, float> v[4] = {
-        load_influences<K>(inf, i, bones), load_influences<K>(inf, i + 1, bones),
-        load_influences<K>(inf, i + 2, bones), load_influences<K>(inf, i + 3, bones)};
-    Lanes4 w[K];
+}  // namespace lanes
+
+/// A block of lanes::count vertices, one per lane of lanes::Pack (float).
+template <>
+struct Lanes<lanes::Pack> {
+    using A = lanes::Pack;
+    static constexpr std::size_t count = lanes::count;
+    [[nodiscard]] static DUALQUAT_INLINE A from(const float (&x)[count]) noexcept {
+        return ::dualquat::detail::simd::load<A>(x);
+    }
+    template <class P, class PtrOf>
+    [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
+        using lanes::pack;
+        const auto at = [&](std::size_t offset) DUALQUAT_LAMBDA_INLINE {
+            return lanes::columns([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+                return lanes::load4(static_cast<const float*>(static_cast<const void*>(ptr_of(l))) +
+                                    offset);
+            });
+        };
+        if constexpr (std::is_same_v<P, DualQuaternion<float>>) {
+            const auto r = at(0), d = at(4);  // (w, x, y, z) of the real and the dual part
+            return DualQuaternion<A>{{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])},
+                                     {pack(d[0]), pack(d[1]), pack(d[2]), pack(d[3])}};
+        } else if constexpr (std::is_same_v<P, Matrix3x4<float>>) {
+            const auto r0 = at(0), r1 = at(4), r2 = at(8);  // the rows
+            return Matrix3x4<A>{pack(r0[0]), pack(r0[1]), pack(r0[2]), pack(r0[3]),
+                                pack(r1[0]), pack(r1[1]), pack(r1[2]), pack(r1[3]),
+                                pack(r2[0]), pack(r2[1]), pack(r2[2]), pack(r2[3])};
+        } else if constexpr (std::is_same_v<P, std::array<float, 16>>) {
+            const auto c0 = at(0), c1 = at(4), c2 = at(8), c3 = at(12);  // the columns
+            return Matrix3x4<A>{pack(c0[0]), pack(c1[0]), pack(c2[0]), pack(c3[0]),
+                                pack(c0[1]), pack(c1[1]), pack(c2[1]), pack(c3[1]),
+                                pack(c0[2]), pack(c1[2]), pack(c2[2]), pack(c3[2])};
+        } else {
+            static_assert(std::is_same_v<P, Matrix3x3<float>>);
+            const auto a = at(0), b = at(4), c = at(5);  // elements 0..3, 4..7, 5..8
+            return Matrix3x3<A>{pack(a[0]), pack(a[1]), pack(a[2]), pack(a[3]), pack(b[0]),
+                                pack(b[1]), pack(b[2]), pack(b[3]), pack(c[3])};
+        }
+    }
+    [[nodiscard]] static DUALQUAT_INLINE Vector3<A> load(const Vec3Stream<float>& s,
+                                                         std::size_t i) noexcept {
+        // 16 bytes from each vertex but the block's last (the 4 after z are the next vertex's
+        // or between vertices, inside the stream), when the stride leaves room for them.
+        const bool wide = s.stride >= 3 * sizeof(float);
+        const auto c = lanes::columns([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            const float* v = element(s.data, s.stride, i + l);
+            return wide && l + 1 < count ? lanes::load4(v) : lanes::load3(v);
+        });
+        return {lanes::pack(c[0]), lanes::pack(c[1]), lanes::pack(c[2])};
+    }
+    static DUALQUAT_INLINE void store(const Vec3Out<float>& s, std::size_t i,
+                                      const Vector3<A>& x) noexcept {
+        // 12 bytes a vertex: what lies after z (a glTF tangent's w, another stream) is kept.
+        lanes::rows(x.x.p[0], x.y.p[0], x.z.p[0], x.z.p[0],
+                    [&](std::size_t l, const lanes::Reg4& r) DUALQUAT_LAMBDA_INLINE {
+                        lanes::store3(element(s.data, s.stride, i + l), r);
+                    });
+    }
+};
+#endif
+
+// ---- the per-vertex formulas, written once over the lane type A (one vertex: A = T).
+
+/// The few operations the formulas need beyond + - *.
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A reciprocal_sqrt(const A& x) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::value_t<A>(1) / simd::sqrt(x);  // both correctly rounded
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE A select_equal(const A& a, const A& b, const A& if_equal,
+                                             const A& otherwise) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::select(simd::mask_and(a <= b, a >= b), if_equal, otherwise);
+}
+/// x / |x|, and 0 for x = 0.
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> unit_or_zero(const Vector3<A>& x) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    using T = simd::value_t<A>;
+    const A len2 = dot(x, x);
+    const auto positive = len2 > T(0);
+    const A inv = reciprocal_sqrt(simd::select(positive, len2, simd::splat<A>(T(1))));
+    const A s = simd::select(positive, inv, simd::splat<A>(T(1)));
+    return s * x;
+}
+
+/// The vertex's pose: the blend() of its bones (docs/math.md §6, §8.1),
+/// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the pivot zp (the bone of the
+/// largest weight), in influence order, then c = b / |b_r|: with it the point and rotation
+/// formulas below give the transform of normalize(b) (the part of b_d along b_r, which
+/// normalize() removes, drops out of both). Where the pivot's weight is the whole sum (every
+/// other weight 0, or below rounding against it) the blend is that bone, and the bone itself is
+/// returned: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
+/// renormalization would change only the bone's own rounding).
+template <std::size_t K, class A, class PoseOf>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_pose(const PoseOf& bone, const A (&w)[K],
+                                                        const DualQuaternion<A>& zp,
+                                                        const A& pivot_w, const A& total) noexcept {
+    // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
+    const DualQuaternion<A>& z0 = bone(0);
+    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * w[0]), z0);
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
+        const DualQuaternion<A>& z = bone(j);
+        accumulate(b, A(hemisphere_sign(z.real, zp.real) * w[j]), z);
+    }
+    const A inv = reciprocal_sqrt(b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
+                                  b.real.z * b.real.z);
+    const auto pick = [&](const A& one_bone, const A& blended) DUALQUAT_LAMBDA_INLINE {
+        return select_equal(total, pivot_w, one_bone, inv * blended);
+    };
+    return {{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
+             pick(zp.real.z, b.real.z)},
+            {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
+             pick(zp.dual.z, b.dual.z)}};
+}
+
+/// The weighted sum sum_j w_j M_j of K matrices (LBS's blended 3x4, the two-phase method's
+/// scale/shear), element by element, in influence order.
+template <std::size_t K, class A, class MatrixOf>
+[[nodiscard]] DUALQUAT_INLINE auto matrix_sum(const MatrixOf& bone, const A (&w)[K]) noexcept {
+    const auto& m0 = bone(0);  // a reference to the bone (one vertex) or lanes
+    std::remove_cv_t<std::remove_reference_t<decltype(m0)>> m;
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t e = 0; e < m.size(); ++e) {
+        m[e] = w[0] * m0[e];
+    }
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
+        const auto& mj = bone(j);
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t e = 0; e < m.size(); ++e) {
+            m[e] = m[e] + w[j] * mj[e];
+        }
+    }
+    return m;
+}
+
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> affine_point(const Matrix3x4<A>& m,
+                                                      const Vector3<A>& p) noexcept {
+    return {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3],
+            m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+            m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> affine_vector(const Matrix3x4<A>& m,
+                                                       const Vector3<A>& n) noexcept {
+    return {m[0] * n.x + m[1] * n.y + m[2] * n.z, m[4] * n.x + m[5] * n.y + m[6] * n.z,
+            m[8] * n.x + m[9] * n.y + m[10] * n.z};
+}
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> apply3(const Matrix3x3<A>& s,
+                                                const Vector3<A>& p) noexcept {
+    return {s[0] * p.x + s[3] * p.y + s[6] * p.z, s[1] * p.x + s[4] * p.y + s[7] * p.z,
+            s[2] * p.x + s[5] * p.y + s[8] * p.z};
+}
+/// cof(S) n / |cof(S) n|, cof(S) = det(S) S^-T: the normal under x -> S x (docs/math.md §9), for
+/// det S > 0 (a zero result stays zero).
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE Vector3<A> cofactor_normal(const Matrix3x3<A>& s,
+                                                         const Vector3<A>& n) noexcept {
+    // Columns c0, c1, c2 of S: cof(S) has the columns c1 x c2, c2 x c0, c0 x c1.
+    const Vector3<A> c0{s[0], s[1], s[2]}, c1{s[3], s[4], s[5]}, c2{s[6], s[7], s[8]};
+    return unit_or_zero(n.x * cross(c1, c2) + n.y * cross(c2, c0) + n.z * cross(c0, c1));
+}
+
+/// The three kernels' per-vertex maps, over the lane type A: DQS (c = the blended pose), LBS
+/// (m = the blended matrix) and the two-phase DQS (s = the blended scale/shear, then c).
+template <class A>
+struct DqMap {
+    DualQuaternion<A> c;
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
+        return transform_point(c, p);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
+        return rotate(c.real, n);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
+        return rotate(c.real, t);
+    }
+};
+template <class A>
+struct LbsMap {
+    Matrix3x4<A> m;
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
+        return affine_point(m, p);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
+        return affine_vector(m, n);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
+        return affine_vector(m, t);
+    }
+};
+template <class A>
+struct ScaledMap {
+    Matrix3x3<A> s;
+    DualQuaternion<A> c;
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
+        return transform_point(c, apply3(s, p));
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
+        return rotate(c.real, cofactor_normal(s, n));
+    }
+    /// A tangent lies in the surface: it maps like a difference of points, S t, then rotates;
+    /// unit again.
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
+        return rotate(c.real, unit_or_zero(apply3(s, t)));
+    }
+};
+
+/// What each kernel reads of its palette for a block: a bone(j) of every lane's influence j and
+/// the pivot's, fetched in lanes.
+template <class A, std::size_t K, std::size_t L, class T, class P>
+struct BlockBones {
+    const P* palette;
+    const BlockInfluences<K, L, T>& v;
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
+        return Lanes<A>::template fetch<P>(
+            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.bone[j][l]; });
+    }
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
+        return Lanes<A>::template fetch<P>(
+            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.pivot_bone[l]; });
+    }
+};
+
+/// The blended DQS pose of the block (dq_pose()), from a palette of poses.
+template <class A, std::size_t K, std::size_t L, class T>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> block_pose(const DualQuaternion<T>* palette,
+                                                           const BlockInfluences<K, L, T>& v,
+                                                           const A (&w)[K]) noexcept {
+    const BlockBones<A, K, L, T, DualQuaternion<T>> bones{palette, v};
+    return dq_pose<K>([&](std::size_t j)
+                          DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
+                      w, bones.pivot(), Lanes<A>::from(v.pivot_w), Lanes<A>::from(v.total));
+}
+
+/// One block of Lanes<A>::count vertices from vertex i: the influences, the map make(v, w)
+/// returns, the streams through it. An output that aliases its input is read before it is
+/// written.
+template <std::size_t K, class A, class T, class I, class Make>
+DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>& in,
+                                const SkinOutput<T>& out, std::size_t bones, std::size_t i,
+                                Present has, const Make& make) {
+    using L = Lanes<A>;
+    BlockInfluences<K, L::count, T> v;
+    load_influences(inf, i, bones, v);
+    A w[K];
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 0; j < K; ++j) {
-        w[j] = lanes4(v[0].w[j], v[1].w[j], v[2].w[j], v[3].w[j]);
+        w[j] = L::from(v.w[j]);
     }
-    const auto bone = [&](std::size_t j) {
-        return gather4(
-            [&](std::size_t l) -> const DualQuaternion<float>& { return palette[v[l].bone[j]]; });
-    };
-    const DualQuaternion<Lanes4> zp = gather4(
-        [&](std::size_t l) -> const DualQuaternion<float>& { return palette[v[l].pivot_bone]; });
-    const Lanes4 pivot_w = lanes4(v[0].pivot_w, v[1].pivot_w, v[2].pivot_w, v[3].pivot_w);
-    const Lanes4 total = lanes4(v[0].total, v[1].total, v[2].total, v[3].total);
-    const DualQuaternion<Lanes4> c = dq_pose<K>(bone, w, zp, pivot_w, total);
-    store3x4(out.positions, i, dq_point(c, load3x4(in.positions, i)));
+    const auto map = make(v, w);
+    L::store(out.positions, i, map.point(L::load(in.positions, i)));
     if (has.normals) {
-        store3x4(out.normals, i, dq_rotate(c.real, load3x4(in.normals, i)));
+        L::store(out.normals, i, map.normal(L::load(in.normals, i)));
     }
     if (has.tangents) {
-        store3x4(out.tangents, i, dq_rotate(c.real, load3x4(in.tangents, i)));
+        L::store(out.tangents, i, map.tangent(L::load(in.tangents, i)));
     }
 }
-#endif
 
+/// Every vertex through skin_block(): float meshes a block of lanes::count at a time (the same
+/// formulas in SIMD lanes), the rest one vertex at a time. make is generic over the lane type.
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
-template <std::size_t K, class T, class I>
-void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T> inf,
-                  const SkinInput<T> in, const SkinOutput<T> out, std::size_t bones,
-                  std::size_t n) {
+template <std::size_t K, class T, class I, class Make>
+void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
+               std::size_t bones, std::size_t n, const Make& make) {
     const Present has = present(in, out);
-    std::size_t i = 0;
+    std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
     if constexpr (std::is_same_v<T, float>) {
-        // Four vertices at a time; an output that aliases its input is read before it is
-        // written, lane by lane, as in the one-vertex loop.
-        const std::size_t blocks = n / 4;
-        for (std::size_t b = 0; b < blocks; ++b) {
-            skin_dq_lanes<K>(palette, inf, in, out, bones, 4 * b, has);
+        blocks_end = n - n % lanes::count;
+        for (std::size_t i = 0; i < blocks_end; i += lanes::count) {
+            skin_block<K, lanes::Pack>(inf, in, out, bones, i, has, make);
         }
-        i = 4 * blocks;
     }
 #endif
-    for (; i < n; ++i) {
-        const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
-        const DualQuaternion<T> c = dq_vertex_pose<K>(palette, v);
-        store3(out.positions, i, dq_point(c, load3(in.positions, i)));
-        if (has.normals) {
-            store3(out.normals, i, dq_rotate(c.real, load3(in.normals, i)));
-        }
-        if (has.tangents) {
-            store3(out.tangents, i, dq_rotate(c.real, load3(in.tangents, i)));
-        }
+    for (std::size_t i = blocks_end; i < n; ++i) {
+        skin_block<K, T>(inf, in, out, bones, i, has, make);
     }
+}
+
+/// The lane type of a block's weights (make's second argument, A[K]).
+template <class W>
+using lane_of = std::remove_const_t<std::remove_reference_t<decltype(std::declval<W&>()[0])>>;
+
+template <std::size_t K, class T, class I>
+void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
+                  const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
+                  std::size_t n) {
+    skin_loop<K>(inf, in, out, bones, n,
+                 [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
+                     using A = lane_of<decltype(w)>;
+                     return DqMap<A>{block_pose(palette, v, w)};
+                 });
 }
 
 template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
-                         const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
-                         std::size_t bones, std::size_t n) {
-    const Present has = present(in, out);
-    for (std::size_t i = 0; i < n; ++i) {
-        const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
-        const Matrix3x3<T> s = scale_sum<K>(scale_shear, v);      // phase 1: linear
-        const DualQuaternion<T> c = dq_vertex_pose<K>(rigid, v);  // phase 2: DLB
-        store3(out.positions, i, dq_point(c, apply3(s, load3(in.positions, i))));
-        if (has.normals) {
-            store3(out.normals, i, dq_rotate(c.real, cofactor_normal(s, load3(in.normals, i))));
-        }
-        if (has.tangents) {
-            // A tangent lies in the surface: it maps like a difference of points, S t, then
-            // rotates; unit again.
-            const Vector3<T> t = apply3(s, load3(in.tangents, i));
-            const T len2 = dot(t, t);
-            const Vector3<T> tu =
-                len2 > T(0) ? (T(1) / ::dualquat::detail::math::sqrt(len2)) * t : t;
-            store3(out.tangents, i, dq_rotate(c.real, tu));
-        }
-    }
+                         const Influences<I, T>& inf, const SkinInput<T>& in,
+                         const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
+    skin_loop<K>(inf, in, out, bones, n,
+                 [rigid, scale_shear](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
+                     using A = lane_of<decltype(w)>;
+                     using L = Lanes<A>;
+                     // Phase 1, linear: S = sum_j (w_j / W) S_j; where the pivot's weight is W
+                     // (one bone), that bone's S_j itself, as for the pose.
+                     const BlockBones<A, K, L::count, T, Matrix3x3<T>> s_of{scale_shear, v};
+                     Matrix3x3<A> s = matrix_sum<K>(
+                         [&](std::size_t j)
+                             DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); },
+                         w);
+                     const A total = L::from(v.total), pivot_w = L::from(v.pivot_w);
+                     const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
+                     const Matrix3x3<A>& sp = s_of.pivot();
+                     DUALQUAT_SKIN_UNROLL
+                     for (std::size_t e = 0; e < 9; ++e) {
+                         s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
+                     }
+                     return ScaledMap<A>{s, block_pose(rigid, v, w)};  // phase 2: DLB
+                 });
 }
 
 template <std::size_t K, class M, class T, class I>
-void skin_lbs_loop(const M* palette, const Influences<I, T> inf, const SkinInput<T> in,
-                   const SkinOutput<T> out, std::size_t bones, std::size_t n) {
-    const Present has = present(in, out);
-    for (std::size_t i = 0; i < n; ++i) {
-        const VertexInfluences<K, I, T> v = load_influences<K>(inf, i, bones);
-        const Matrix3x4<T> m = matrix_sum<K>(palette, v);
-        store3(out.positions, i, affine_point(m, load3(in.positions, i)));
-        if (has.normals) {
-            store3(out.normals, i, affine_vector(m, load3(in.normals, i)));
-        }
-        if (has.tangents) {
-            store3(out.tangents, i, affine_vector(m, load3(in.tangents, i)));
-        }
-    }
+void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
+                   const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
+    skin_loop<K>(
+        inf, in, out, bones, n, [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
+            using A = lane_of<decltype(w)>;
+            const BlockBones<A, K, Lanes<A>::count, T, M> m_of{palette, v};
+            return LbsMap<A>{
+                matrix_sum<K>([&](std::size_t j)
+                                  DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
+                              w)};
+        });
 }
-
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
 
