@@ -346,28 +346,31 @@ DUALQUAT_INLINE void store3(float* p, const Reg4& r) noexcept {
     p[2] = r[2];
 }
 
-/// The 4x4 transposition, per 16-byte half with AVX: lane l of out[c] is element c of row l (the
-/// rows of lanes 0..3 and, with AVX, 4..7, in the halves of in[l % 4]). Its own inverse.
-[[nodiscard]] DUALQUAT_INLINE std::array<Reg, 4> transpose(const Reg& r0, const Reg& r1,
-                                                           const Reg& r2, const Reg& r3) noexcept {
-#if defined(__AVX__)
-    const Reg t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);
-    const Reg t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);
-    const Reg t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
-    const Reg t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
-    return {__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13),
-            __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15),
-            __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13),
-            __builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15)};
-#else
-    const Reg t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
-    const Reg t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
-    const Reg t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
-    const Reg t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
-    return {
-        __builtin_shufflevector(t0, t2, 0, 1, 4, 5), __builtin_shufflevector(t0, t2, 2, 3, 6, 7),
-        __builtin_shufflevector(t1, t3, 0, 1, 4, 5), __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
-#endif
+/// The 4x4 transposition, per 16-byte half of a 32-byte register: lane l of out[c] is element c
+/// of row l (with AVX, the rows of lanes 0..3 and 4..7 in the halves of in[l % 4]). Its own
+/// inverse.
+template <class R>
+[[nodiscard]] DUALQUAT_INLINE std::array<R, 4> transpose(const R& r0, const R& r1, const R& r2,
+                                                         const R& r3) noexcept {
+    if constexpr (sizeof(R) == 32) {
+        const R t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);
+        const R t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);
+        const R t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
+        const R t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
+        return {__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13),
+                __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15),
+                __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13),
+                __builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15)};
+    } else {
+        const R t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
+        const R t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
+        const R t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
+        const R t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
+        return {__builtin_shufflevector(t0, t2, 0, 1, 4, 5),
+                __builtin_shufflevector(t0, t2, 2, 3, 6, 7),
+                __builtin_shufflevector(t1, t3, 0, 1, 4, 5),
+                __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
+    }
 }
 
 /// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane.
@@ -664,17 +667,18 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     }
 }
 
-/// Every vertex through skin_block(): float meshes a block of lanes::count at a time (the same
-/// formulas in SIMD lanes), the rest one vertex at a time. make is generic over the lane type.
+/// Every vertex through skin_block(): with Blocks, float meshes a block of lanes::count at a time
+/// (the same formulas in SIMD lanes), the rest one vertex at a time. make is generic over the
+/// lane type.
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
-template <std::size_t K, class T, class I, class Make>
+template <std::size_t K, bool Blocks, class T, class I, class Make>
 void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
                std::size_t bones, std::size_t n, const Make& make) {
     const Present has = present(in, out);
     std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (Blocks && std::is_same_v<T, float>) {
         blocks_end = n - n % lanes::count;
         for (std::size_t i = 0; i < blocks_end; i += lanes::count) {
             skin_block<K, lanes::Pack>(inf, in, out, bones, i, has, make);
@@ -694,50 +698,114 @@ template <std::size_t K, class T, class I>
 void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                   const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
                   std::size_t n) {
-    skin_loop<K>(inf, in, out, bones, n,
-                 [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-                     using A = lane_of<decltype(w)>;
-                     return DqMap<A>{block_pose(palette, v, w)};
-                 });
+    skin_loop<K, true>(inf, in, out, bones, n,
+                       [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
+                           using A = lane_of<decltype(w)>;
+                           return DqMap<A>{block_pose(palette, v, w)};
+                       });
 }
 
 template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                          const Influences<I, T>& inf, const SkinInput<T>& in,
                          const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K>(inf, in, out, bones, n,
-                 [rigid, scale_shear](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-                     using A = lane_of<decltype(w)>;
-                     using L = Lanes<A>;
-                     // Phase 1, linear: S = sum_j (w_j / W) S_j; where the pivot's weight is W
-                     // (one bone), that bone's S_j itself, as for the pose.
-                     const BlockBones<A, K, L::count, T, Matrix3x3<T>> s_of{scale_shear, v};
-                     Matrix3x3<A> s = matrix_sum<K>(
-                         [&](std::size_t j)
-                             DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); },
-                         w);
-                     const A total = L::from(v.total), pivot_w = L::from(v.pivot_w);
-                     const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
-                     const Matrix3x3<A>& sp = s_of.pivot();
-                     DUALQUAT_SKIN_UNROLL
-                     for (std::size_t e = 0; e < 9; ++e) {
-                         s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
-                     }
-                     return ScaledMap<A>{s, block_pose(rigid, v, w)};  // phase 2: DLB
-                 });
+    skin_loop<K, true>(inf, in, out, bones, n,
+                       [rigid, scale_shear](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
+                           using A = lane_of<decltype(w)>;
+                           using L = Lanes<A>;
+                           // Phase 1, linear: S = sum_j (w_j / W) S_j; where the pivot's weight is W
+                           // (one bone), that bone's S_j itself, as for the pose.
+                           const BlockBones<A, K, L::count, T, Matrix3x3<T>> s_of{scale_shear, v};
+                           Matrix3x3<A> s = matrix_sum<K>(
+                               [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) {
+                                   return s_of.bone(j);
+                               },
+                               w);
+                           const A total = L::from(v.total), pivot_w = L::from(v.pivot_w);
+                           const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
+                           const Matrix3x3<A>& sp = s_of.pivot();
+                           DUALQUAT_SKIN_UNROLL
+                           for (std::size_t e = 0; e < 9; ++e) {
+                               s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
+                           }
+                           return ScaledMap<A>{s, block_pose(rigid, v, w)};  // phase 2: DLB
+                       });
 }
+
+#if DUALQUAT_SKIN_LANES
+/// LBS of one float vertex with the blended matrix's columns in registers, lane r = row r:
+/// C_c = sum_j w_j col_c(M_j), then x' = ((C0 x + C1 y) + C2 z) + C3 and n' = (C0 n_x + C1 n_y)
+/// + C2 n_z: per row the operations of matrix_sum() and affine_point()/affine_vector() in their
+/// order (the same bits), four rows at once and no transposition per bone. A 4x4 palette's
+/// columns are in memory; a 3x4 palette's rows are blended, then transposed once.
+struct ColumnsMap {
+    lanes::Reg4 c[4];
+    [[nodiscard]] DUALQUAT_INLINE Vector3<float> apply(const Vector3<float>& p,
+                                                       bool translate) const noexcept {
+        lanes::Reg4 r = c[0] * p.x + c[1] * p.y;
+        r = r + c[2] * p.z;
+        if (translate) {
+            r = r + c[3];
+        }
+        return {r[0], r[1], r[2]};
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<float> point(const Vector3<float>& p) const noexcept {
+        return apply(p, true);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<float> normal(const Vector3<float>& n) const noexcept {
+        return apply(n, false);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<float> tangent(const Vector3<float>& t) const noexcept {
+        return apply(t, false);
+    }
+};
+/// sum_j w_j R_j of the four floats at offset o of each influence's bone: a column (4x4) or a
+/// row (3x4) of the blended matrix, in influence order.
+template <std::size_t K, class M>
+[[nodiscard]] DUALQUAT_INLINE lanes::Reg4 blended_row(const M* palette,
+                                                      const BlockInfluences<K, 1, float>& v,
+                                                      const float (&w)[K], std::size_t o) noexcept {
+    lanes::Reg4 r = w[0] * lanes::load4(palette[v.bone[0][0]].data() + o);
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
+        r = r + w[j] * lanes::load4(palette[v.bone[j][0]].data() + o);
+    }
+    return r;
+}
+template <std::size_t K, class M>
+[[nodiscard]] DUALQUAT_INLINE ColumnsMap lbs_columns(const M* palette,
+                                                     const BlockInfluences<K, 1, float>& v,
+                                                     const float (&w)[K]) noexcept {
+    if constexpr (std::is_same_v<M, std::array<float, 16>>) {
+        return {{blended_row(palette, v, w, 0), blended_row(palette, v, w, 4),
+                 blended_row(palette, v, w, 8), blended_row(palette, v, w, 12)}};
+    } else {
+        const lanes::Reg4 r0 = blended_row(palette, v, w, 0), r1 = blended_row(palette, v, w, 4),
+                          r2 = blended_row(palette, v, w, 8);
+        const std::array<lanes::Reg4, 4> c = lanes::transpose(r0, r1, r2, r2);
+        return {{c[0], c[1], c[2], c[3]}};
+    }
+}
+#endif
 
 template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K>(
+    skin_loop<K, false>(
         inf, in, out, bones, n, [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
             using A = lane_of<decltype(w)>;
-            const BlockBones<A, K, Lanes<A>::count, T, M> m_of{palette, v};
-            return LbsMap<A>{
-                matrix_sum<K>([&](std::size_t j)
-                                  DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
-                              w)};
+#if DUALQUAT_SKIN_LANES
+            if constexpr (std::is_same_v<A, float>) {
+                return lbs_columns(palette, v, w);
+            } else
+#endif
+            {
+                const BlockBones<A, K, Lanes<A>::count, T, M> m_of{palette, v};
+                return LbsMap<A>{matrix_sum<K>(
+                    [&](std::size_t j)
+                        DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
+                    w)};
+            }
         });
 }
 }  // namespace DUALQUAT_ABI
