@@ -223,6 +223,21 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
+/// Two skinned streams of 3-vectors from the same formulas: the same bits with IEEE arithmetic
+/// as written; where the compiler may contract or reassociate (exact_arithmetic false) each in
+/// its own way per instantiation, within twice the accuracy bar of the kernels (8 eps of the
+/// vector's scale each, the reference tests).
+template <class T>
+bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
+    if (exact_arithmetic) return same_bits(a, b);
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i + 2 < a.size(); i += 3) {
+        const ref::Vec x{a[i], a[i + 1], a[i + 2]}, y{b[i], b[i + 1], b[i + 2]};
+        if (!(ref::norm(x - y) <= 16 * eps<T>() * worst(1, ref::norm(y)))) return false;
+    }
+    return true;
+}
+
 template <class T>
 db::Matrix3x4<T> to_3x4(const dq::DualQuaternion<T>& z) {
     const std::array<T, 16> m = dq::to_matrix(z);
@@ -348,8 +363,8 @@ TEST_SUITE("skinning") {
             Out<T> a(m.n), b(m.n);
             db::skin_dq(pal.data(), p8.inf, input(m), a.streams(), pal.size(), m.n);
             db::skin_dq(pal.data(), p16.inf, input(m), b.streams(), pal.size(), m.n);
-            CHECK(same_bits(a.pos, ref_out.pos));
-            CHECK(same_bits(b.nrm, ref_out.nrm));
+            CHECK(same_outputs(a.pos, ref_out.pos));
+            CHECK(same_outputs(b.nrm, ref_out.nrm));
         }
         SUBCASE(
             "one interleaved vertex buffer (glTF: position, normal, tangent xyzw, joints, "
@@ -378,16 +393,20 @@ TEST_SUITE("skinning") {
             const db::SkinInput<T> in{{v[0].p, s}, {v[0].n, s}, {v[0].t, s}};
             const db::SkinOutput<T> out{{v[0].p, s}, {v[0].n, s}, {v[0].t, s}};
             db::skin_dq(pal.data(), inf, in, out, pal.size(), m.n);
-            bool same = true;
+            Out<T> got(m.n);
+            bool handedness_kept = true;
             for (std::size_t i = 0; i < m.n; ++i) {
                 for (std::size_t c = 0; c < 3; ++c) {
-                    same = same && v[i].p[c] == ref_out.pos[3 * i + c] &&
-                           v[i].n[c] == ref_out.nrm[3 * i + c] &&
-                           v[i].t[c] == ref_out.tan[3 * i + c];
+                    got.pos[3 * i + c] = v[i].p[c];
+                    got.nrm[3 * i + c] = v[i].n[c];
+                    got.tan[3 * i + c] = v[i].t[c];
                 }
-                same = same && v[i].t[3] == T(-1);  // the handedness is not touched
+                handedness_kept = handedness_kept && v[i].t[3] == T(-1);  // not touched
             }
-            CHECK(same);
+            CHECK(same_outputs(got.pos, ref_out.pos));
+            CHECK(same_outputs(got.nrm, ref_out.nrm));
+            CHECK(same_outputs(got.tan, ref_out.tan));
+            CHECK(handedness_kept);
         }
         SUBCASE("absent normals and tangents are neither read nor written") {
             Out<T> a(m.n);
@@ -395,8 +414,8 @@ TEST_SUITE("skinning") {
             db::SkinInput<T> in = input(m);
             in.normals = {};
             db::skin_dq(pal.data(), p.inf, in, a.streams(), pal.size(), m.n);
-            CHECK(same_bits(a.pos, ref_out.pos));
-            CHECK(same_bits(a.tan, ref_out.tan));
+            CHECK(same_outputs(a.pos, ref_out.pos));
+            CHECK(same_outputs(a.tan, ref_out.tan));
             CHECK(std::all_of(a.nrm.begin(), a.nrm.end(), [](T x) { return x == T(7); }));
         }
     }
@@ -438,6 +457,76 @@ TEST_SUITE("skinning") {
                 CHECK(e_pos <= 8 * eps<T>());
                 CHECK(e_nrm <= 8 * eps<T>());
             }
+        }
+    }
+
+    TEST_CASE_TEMPLATE(
+        "every vertex of a mesh gets the bits of that vertex skinned alone: the SIMD blocks and "
+        "the one-vertex path run the same formulas (DQS, two-phase DQS, LBS 3x4 = 4x4)",
+        T, float, double) {
+        Rng rng{2410};
+        const auto pal = make_palette<T>(rng, 24, 2.5);
+        std::vector<db::Matrix3x3<T>> scales;
+        std::vector<db::Matrix3x4<T>> m34;
+        std::vector<std::array<T, 16>> m44;
+        for (std::size_t b = 0; b < pal.size(); ++b) {
+            // A symmetric positive definite scale/shear (diagonally dominant), a different one
+            // per bone.
+            const T e = static_cast<T>(rng.uniform(-0.2, 0.2));
+            scales.push_back({T(1.21), e, T(0), e, static_cast<T>(rng.uniform(0.8, 1.3)), T(0),
+                              T(0), T(0), static_cast<T>(rng.uniform(0.8, 1.3))});
+            m34.push_back(to_3x4(pal[b]));
+            m44.push_back(dq::to_matrix(pal[b]));
+        }
+        // 8 vertices a block with AVX, 4 with SSE: 37 vertices leave a tail either way.
+        for (std::size_t k = 1; k <= 8; ++k) {
+            CAPTURE(k);
+            Mesh<T> m = make_mesh<T>(rng, 37, k, pal.size());
+            for (std::size_t i = 0; i < m.n; i += 5) {  // some vertices on one bone
+                for (std::size_t j = 0; j < k; ++j) m.w[i * k + j] = T(j == (i / 5) % k ? 1 : 0);
+            }
+            const Packed<T> p(m);
+            const auto run = [&](int kernel, const db::Influences<std::uint32_t, T>& inf,
+                                 const db::SkinInput<T>& in, const db::SkinOutput<T>& out,
+                                 std::size_t n) {
+                switch (kernel) {
+                    case 0:
+                        db::skin_dq(pal.data(), inf, in, out, pal.size(), n);
+                        break;
+                    case 1:
+                        db::skin_dq_scaled(pal.data(), scales.data(), inf, in, out, pal.size(), n);
+                        break;
+                    case 2:
+                        db::skin_lbs(m34.data(), inf, in, out, pal.size(), n);
+                        break;
+                    default:
+                        db::skin_lbs(m44.data(), inf, in, out, pal.size(), n);
+                        break;
+                }
+            };
+            std::vector<Out<T>> whole;
+            for (int kernel = 0; kernel < 4; ++kernel) {
+                CAPTURE(kernel);
+                whole.emplace_back(m.n);
+                run(kernel, p.inf, input(m), whole.back().streams(), m.n);
+                Out<T> alone(m.n);
+                for (std::size_t i = 0; i < m.n; ++i) {
+                    const db::Influences<std::uint32_t, T> inf{
+                        p.idx.data() + i * k, p.inf.index_stride, m.w.data() + i * k,
+                        p.inf.weight_stride, k};
+                    const db::SkinInput<T> in{
+                        {m.pos.data() + 3 * i}, {m.nrm.data() + 3 * i}, {m.tan.data() + 3 * i}};
+                    const db::SkinOutput<T> out{{alone.pos.data() + 3 * i},
+                                                {alone.nrm.data() + 3 * i},
+                                                {alone.tan.data() + 3 * i}};
+                    run(kernel, inf, in, out, 1);
+                }
+                CHECK(same_outputs(whole.back().pos, alone.pos));
+                CHECK(same_outputs(whole.back().nrm, alone.nrm));
+                CHECK(same_outputs(whole.back().tan, alone.tan));
+            }
+            CHECK(same_outputs(whole[2].pos, whole[3].pos));  // 3x4 and 4x4 palettes
+            CHECK(same_outputs(whole[2].nrm, whole[3].nrm));
         }
     }
 
