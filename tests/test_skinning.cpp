@@ -194,6 +194,26 @@ ref::Vec at(const std::vector<T>& v, std::size_t i) {
             static_cast<real>(v[3 * i + 2])};
 }
 
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+/// Two skinned streams of 3-vectors from the same formulas: the same bits with IEEE arithmetic
+/// as written; where the compiler may contract or reassociate (exact_arithmetic false) each in
+/// its own way per instantiation, within twice the accuracy bar of the kernels (8 eps of the
+/// vector's scale each, the reference tests).
+template <class T>
+bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
+    if (exact_arithmetic) return same_bits(a, b);
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size() / 3; ++i) {
+        const ref::Vec x = at(a, i), y = at(b, i);
+        if (!(ref::norm(x - y) <= 16 * eps<T>() * worst(1, ref::norm(y)))) return false;
+    }
+    return true;
+}
+
 real bbox_diagonal(const std::vector<ref::Vec>& p) {
     ref::Vec lo = p[0], hi = p[0];
     for (const auto& x : p) {
@@ -216,26 +236,6 @@ std::pair<real, real> errors(const std::vector<ref::Vec>& ep, const std::vector<
         if (!en.empty()) en_worst = worst(en_worst, ref::norm(at(got.nrm, i) - en[i]));
     }
     return {ep_worst, en_worst};
-}
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-/// Two skinned streams of 3-vectors from the same formulas: the same bits with IEEE arithmetic
-/// as written; where the compiler may contract or reassociate (exact_arithmetic false) each in
-/// its own way per instantiation, within twice the accuracy bar of the kernels (8 eps of the
-/// vector's scale each, the reference tests).
-template <class T>
-bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
-    if (exact_arithmetic) return same_bits(a, b);
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i + 2 < a.size(); i += 3) {
-        const ref::Vec x{a[i], a[i + 1], a[i + 2]}, y{b[i], b[i + 1], b[i + 2]};
-        if (!(ref::norm(x - y) <= 16 * eps<T>() * worst(1, ref::norm(y)))) return false;
-    }
-    return true;
 }
 
 template <class T>
