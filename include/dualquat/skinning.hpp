@@ -282,7 +282,7 @@ template <class A>
 
 // ---- values in lanes: lane l of a lane value belongs to vertex i + l. A = T for one vertex.
 
-/// How a block of lanes_of<A> vertices reads its values: `from(x)` makes an A from an array of
+/// How a block of Lanes<A>::count vertices reads its values: `from(x)` makes an A from an array of
 /// one value per lane, `fetch(p)` the bone p(l) of each lane (a pose or a matrix, component by
 /// component in lanes), `load`/`store` a 3-vector stream's vertices. One vertex: plain copies.
 template <class A>
@@ -823,7 +823,8 @@ inline namespace DUALQUAT_ABI {
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
-/// rounding). Float meshes run four vertices at a time in SSE lanes, the same formula.
+/// rounding). Float meshes run 8 vertices at a time in AVX lanes (4 in SSE lanes), the same
+/// formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
