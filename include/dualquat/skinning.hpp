@@ -705,30 +705,34 @@ void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                        });
 }
 
+/// The block's two-phase map: phase 1, linear, S = sum_j (w_j / W) S_j (where the pivot's
+/// weight is W, one bone, that bone's S_j itself, as for the pose); phase 2, the DLB of the
+/// rigid parts.
+template <class A, std::size_t K, std::size_t L, class T>
+[[nodiscard]] DUALQUAT_INLINE ScaledMap<A> block_scaled(const DualQuaternion<T>* rigid,
+                                                        const Matrix3x3<T>* scale_shear,
+                                                        const BlockInfluences<K, L, T>& v,
+                                                        const A (&w)[K]) noexcept {
+    const BlockBones<A, K, L, T, Matrix3x3<T>> s_of{scale_shear, v};
+    Matrix3x3<A> s = matrix_sum<K>(
+        [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, w);
+    const A total = Lanes<A>::from(v.total), pivot_w = Lanes<A>::from(v.pivot_w);
+    const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
+    const Matrix3x3<A>& sp = s_of.pivot();
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t e = 0; e < 9; ++e) {
+        s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
+    }
+    return {s, block_pose(rigid, v, w)};
+}
+
 template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                          const Influences<I, T>& inf, const SkinInput<T>& in,
                          const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
     skin_loop<K, true>(inf, in, out, bones, n,
                        [rigid, scale_shear](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-                           using A = lane_of<decltype(w)>;
-                           using L = Lanes<A>;
-                           // Phase 1, linear: S = sum_j (w_j / W) S_j; where the pivot's weight is W
-                           // (one bone), that bone's S_j itself, as for the pose.
-                           const BlockBones<A, K, L::count, T, Matrix3x3<T>> s_of{scale_shear, v};
-                           Matrix3x3<A> s = matrix_sum<K>(
-                               [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) {
-                                   return s_of.bone(j);
-                               },
-                               w);
-                           const A total = L::from(v.total), pivot_w = L::from(v.pivot_w);
-                           const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
-                           const Matrix3x3<A>& sp = s_of.pivot();
-                           DUALQUAT_SKIN_UNROLL
-                           for (std::size_t e = 0; e < 9; ++e) {
-                               s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
-                           }
-                           return ScaledMap<A>{s, block_pose(rigid, v, w)};  // phase 2: DLB
+                           return block_scaled(rigid, scale_shear, v, w);
                        });
 }
 
@@ -788,25 +792,30 @@ template <std::size_t K, class M>
 }
 #endif
 
+/// The block's LBS map: the blended matrix sum_j w_j M_j (float with SIMD: its columns in one
+/// register, lbs_columns()).
+template <class A, std::size_t K, std::size_t L, class T, class M>
+[[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette, const BlockInfluences<K, L, T>& v,
+                                             const A (&w)[K]) noexcept {
+#if DUALQUAT_SKIN_LANES
+    if constexpr (std::is_same_v<A, float>) {
+        return lbs_columns(palette, v, w);
+    } else
+#endif
+    {
+        const BlockBones<A, K, L, T, M> m_of{palette, v};
+        return LbsMap<A>{matrix_sum<K>(
+            [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
+            w)};
+    }
+}
+
 template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K, false>(
-        inf, in, out, bones, n, [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-            using A = lane_of<decltype(w)>;
-#if DUALQUAT_SKIN_LANES
-            if constexpr (std::is_same_v<A, float>) {
-                return lbs_columns(palette, v, w);
-            } else
-#endif
-            {
-                const BlockBones<A, K, Lanes<A>::count, T, M> m_of{palette, v};
-                return LbsMap<A>{matrix_sum<K>(
-                    [&](std::size_t j)
-                        DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
-                    w)};
-            }
-        });
+    skin_loop<K, false>(inf, in, out, bones, n,
+                        [palette](const auto& v, const auto& w)
+                            DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v, w); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
