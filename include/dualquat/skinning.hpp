@@ -31,6 +31,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <dualquat/blend.hpp>
 #include <dualquat/config.hpp>
@@ -183,36 +184,14 @@ void check_call(const void* palette, const Influences<I, T>& inf, const SkinInpu
 
 /// Calls f(std::integral_constant<std::size_t, K>) for the runtime k (1..8): the loops over
 /// influences are unrolled per K. k outside 1..8 (checks off) does nothing.
+template <class F, std::size_t... J>
+DUALQUAT_INLINE void with_k(std::size_t k, const F& f, std::index_sequence<J...> /*0..7*/) {
+    static_cast<void>(
+        ((k == J + 1 ? (f(std::integral_constant<std::size_t, J + 1>{}), true) : false) || ...));
+}
 template <class F>
 DUALQUAT_INLINE void with_k(std::size_t k, const F& f) {
-    switch (k) {
-        case 1:
-            f(std::integral_constant<std::size_t, 1>{});
-            break;
-        case 2:
-            f(std::integral_constant<std::size_t, 2>{});
-            break;
-        case 3:
-            f(std::integral_constant<std::size_t, 3>{});
-            break;
-        case 4:
-            f(std::integral_constant<std::size_t, 4>{});
-            break;
-        case 5:
-            f(std::integral_constant<std::size_t, 5>{});
-            break;
-        case 6:
-            f(std::integral_constant<std::size_t, 6>{});
-            break;
-        case 7:
-            f(std::integral_constant<std::size_t, 7>{});
-            break;
-        case 8:
-            f(std::integral_constant<std::size_t, 8>{});
-            break;
-        default:
-            break;
-    }
+    with_k(k, f, std::make_index_sequence<max_influences>{});
 }
 
 /// The body of every public skinning function: the preconditions, nothing to do for n = 0 or
