@@ -227,8 +227,15 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     for (std::size_t l = 0; l < L; ++l) {
         const I* idx = element(inf.indices, inf.index_stride, i + l);
         const T* w = element(inf.weights, inf.weight_stride, i + l);
+        // The pivot by integer masks, without a branch: the weights' order is data, and a
+        // mispredicted branch a vertex costs more than the rest of this bookkeeping (GCC turns a
+        // float comparison here into one). For weights >= 0 (the precondition) the order of
+        // their bits with the sign cleared is their order, -0 = +0.
+        using Bits = ::dualquat::detail::simd::bits_t<T>;
+        constexpr Bits magnitude = ~(Bits{1} << (8 * sizeof(T) - 1));
         std::size_t pivot = 0;
-        T pivot_w{}, total{};
+        Bits pivot_bits = 0;
+        T total{};
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; ++j) {
             const auto b = static_cast<std::size_t>(idx[j]);
@@ -239,15 +246,15 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             const T wj = w[j];
             v.bone[j][l] = clamped;
             v.w[j][l] = wj;
-            // Without a branch (the weights' order is data: a mispredicted branch a vertex
-            // costs more than the rest of the bookkeeping).
-            const bool larger = j == 0 || wj > pivot_w;
-            pivot ^= (pivot ^ clamped) & (std::size_t{0} - static_cast<std::size_t>(larger));
-            pivot_w = larger ? wj : pivot_w;
+            const Bits wb = __builtin_bit_cast(Bits, wj) & magnitude;
+            const auto larger =
+                std::size_t{0} - static_cast<std::size_t>(j == 0 || wb > pivot_bits);
+            pivot ^= (pivot ^ clamped) & larger;
+            pivot_bits ^= (pivot_bits ^ wb) & static_cast<Bits>(larger);
             total = j == 0 ? wj : total + wj;
         }
         v.pivot_bone[l] = pivot;
-        v.pivot_w[l] = pivot_w;
+        v.pivot_w[l] = __builtin_bit_cast(T, pivot_bits);
         v.total[l] = total;
     }
 }
