@@ -215,10 +215,10 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
 template <std::size_t K, std::size_t L, class T>
 struct BlockInfluences {
     std::size_t bone[K][L];
-    alignas(32) T w[K][L];
-    alignas(32) T pivot_w[L];
-    alignas(32) T total[L];
     std::size_t pivot_bone[L];
+    T w[K][L];
+    T pivot_w[L];
+    T total[L];
 };
 template <std::size_t K, std::size_t L, class I, class T>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
@@ -226,6 +226,8 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     DUALQUAT_SKIN_UNROLL
     for (std::size_t l = 0; l < L; ++l) {
         const I* idx = element(inf.indices, inf.index_stride, i + l);
+        // cppcheck 2.10 reports w as unread (unreadVariable); it is read as w[j] below.
+        // cppcheck-suppress unreadVariable
         const T* w = element(inf.weights, inf.weight_stride, i + l);
         // The pivot by integer masks, without a branch: the weights' order is data, and a
         // mispredicted branch a vertex costs more than the rest of this bookkeeping (GCC turns a
@@ -245,6 +247,9 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             const std::size_t clamped = b < bones ? b : bones - 1;
             const T wj = w[j];
             v.bone[j][l] = clamped;
+            // cppcheck 2.10 reports this store as unread (unreadVariable); v.w is read by the
+            // kernels' blend.
+            // cppcheck-suppress unreadVariable
             v.w[j][l] = wj;
             const Bits wb = __builtin_bit_cast(Bits, wj) & magnitude;
             const auto larger =
@@ -319,7 +324,7 @@ inline constexpr std::size_t count = bytes / sizeof(float);
 using Pair = simd::reg_t<double, 16>;  // 8 bytes (x, y) moved as one
 /// x, y, z and a 0 (the last lane of a block: the 4 bytes after z may be outside the stream).
 [[nodiscard]] DUALQUAT_INLINE Reg4 load3(const float* p) noexcept {
-    double xy;
+    double xy = 0;
     std::memcpy(&xy, p, sizeof xy);
     const Reg4 lo = __builtin_bit_cast(Reg4, Pair{xy, 0.0});
     const Reg4 hi{p[2], 0.0f, 0.0f, 0.0f};
@@ -395,7 +400,7 @@ struct Lanes<lanes::Pack> {
     using A = lanes::Pack;
     static constexpr std::size_t count = lanes::count;
     [[nodiscard]] static DUALQUAT_INLINE A from(const float (&x)[count]) noexcept {
-        return ::dualquat::detail::simd::load<A>(x);
+        return ::dualquat::detail::simd::load<A>(&x[0]);
     }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
@@ -636,7 +641,7 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
                                 const SkinOutput<T>& out, std::size_t bones, std::size_t i,
                                 Present has, const Make& make) {
     using L = Lanes<A>;
-    BlockInfluences<K, L::count, T> v;
+    BlockInfluences<K, L::count, T> v{};  // every member is written by load_influences()
     load_influences(inf, i, bones, v);
     A w[K];
     DUALQUAT_SKIN_UNROLL
