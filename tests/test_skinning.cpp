@@ -53,11 +53,15 @@ constexpr bool exact_arithmetic = false;
 #else
 constexpr bool exact_arithmetic = true;
 #endif
+/// |x - y| <= k eps max(1, |y|): the rounding bar of the comparisons below.
+template <class T>
+bool within_eps(const ref::Vec& x, const ref::Vec& y, real k) {
+    return ref::norm(x - y) <= k * eps<T>() * worst(1, ref::norm(y));
+}
 template <class T>
 bool same_vector(const dq::Vector3<T>& a, const dq::Vector3<T>& b) {
     if (exact_arithmetic) return a == b;
-    const real scale = worst(1, ref::norm(ref::of(b)));
-    return ref::norm(ref::of(a) - ref::of(b)) <= 4 * eps<T>() * scale;
+    return within_eps<T>(ref::of(a), ref::of(b), 4);
 }
 
 /// A generated mesh: positions in [-1, 1]^3, unit normals, k influences per vertex with weights
@@ -208,8 +212,7 @@ bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
     if (exact_arithmetic) return same_bits(a, b);
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size() / 3; ++i) {
-        const ref::Vec x = at(a, i), y = at(b, i);
-        if (!(ref::norm(x - y) <= 16 * eps<T>() * worst(1, ref::norm(y)))) return false;
+        if (!within_eps<T>(at(a, i), at(b, i), 16)) return false;
     }
     return true;
 }
