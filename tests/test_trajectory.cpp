@@ -744,6 +744,35 @@ TEST_SUITE("trajectory") {
         }
     }
 
+    TEST_CASE_TEMPLATE(
+        "far outside its knots the B-spline is still Q_i prod from_screw(B~_j screw_j): factor "
+        "angles beyond the fast sincos range take <cmath>",
+        T, float, double) {
+        Rng rng{36};
+        const std::vector<DQ<T>> c = hard_controls<T>(rng, 6, 2);
+        const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, dq::SplineForm::coupled);
+        // u = 40 (float) / 120 (double) past the last knot: B~_1 ~ u^3 / 6 = 1e4 / 3e5, so
+        // B~_1 theta / 2 passes the reduction limit (800 / 1e5) for the steps of 1.3 and 2.5 rad.
+        const T u = sizeof(T) == sizeof(float) ? T(40) : T(120);
+        const std::size_t i = s.segments() - 1;
+        const T b[3] = {(T(5) + T(3) * u - T(3) * u * u + u * u * u) / T(6),
+                        (T(1) + T(3) * u + T(3) * u * u - T(2) * u * u * u) / T(6),
+                        u * u * u / T(6)};
+        DQ<T> want = s.controls()[i];
+        real beyond = 0;
+        for (std::size_t j = 0; j < 3; ++j) {
+            const dq::ScrewParameters<T>& p = s.steps()[i + j].screw;
+            beyond = std::max(beyond, real(std::fabs(b[j] * p.angle / T(2))));
+            want = want * dq::from_screw(dq::ScrewParameters<T>{b[j] * p.angle, b[j] * p.distance,
+                                                                p.direction, p.moment});
+        }
+        CHECK(beyond > (sizeof(T) == sizeof(float) ? 800 : 1e5));  // the case is the one named
+        const DQ<T> got = dq::sample(s, T(i) + u);                 // segment i at parameter u
+        const real scale = std::max(real(1), max_abs(eight(want)));
+        CHECK(diff(eight(got), eight(want), 1, scale) <=
+              8 * real(std::numeric_limits<T>::epsilon()));
+    }
+
     TEST_CASE_TEMPLATE("CubicBSpline::try_make says what is wrong", T, float, double) {
         Rng rng{35};
         std::vector<DQ<T>> c = random_keys<T>(rng, 5);

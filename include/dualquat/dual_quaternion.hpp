@@ -47,6 +47,38 @@ struct DualNumber {
 using DualNumberf = DualNumber<float>;   ///< DualNumber in float
 using DualNumberd = DualNumber<double>;  ///< DualNumber in double
 
+namespace detail {
+inline namespace DUALQUAT_ABI {
+
+/// A dual quaternion as two quaternion shapes (quaternion.hpp: one pose in registers, or one
+/// pose per SIMD lane).
+template <class Q>
+struct Pose {
+    Q r, d;
+};
+
+/// The product r_a r_b + eps (r_a d_b + d_a r_b) of two poses in a shape: operator* in
+/// registers, and the splines' chains of products (trajectory.hpp).
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> product(const Pose<Q>& a,
+                                                        const Pose<Q>& b) noexcept {
+    return {product(a.r, b.r), product(a.r, b.d) + product(a.d, b.r)};
+}
+/// Componentwise sum and difference of poses in a shape.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> operator+(const Pose<Q>& a,
+                                                          const Pose<Q>& b) noexcept {
+    return {a.r + b.r, a.d + b.d};
+}
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> operator-(const Pose<Q>& a,
+                                                          const Pose<Q>& b) noexcept {
+    return {a.r - b.r, a.d - b.d};
+}
+
+}  // namespace DUALQUAT_ABI
+}  // namespace detail
+
 inline namespace DUALQUAT_ABI {
 
 /// Exact comparison, componentwise.
@@ -100,11 +132,10 @@ template <class T>
 #if DUALQUAT_SIMD
     if (!__builtin_is_constant_evaluated()) {
         using Q = detail::ScalarShape<T>;
-        const Q ar = detail::to_shape<Q>(a.real);
-        const Q br = detail::to_shape<Q>(b.real);
-        return {detail::to_quaternion(detail::product(ar, br)),
-                detail::to_quaternion(detail::product(ar, detail::to_shape<Q>(b.dual)) +
-                                      detail::product(detail::to_shape<Q>(a.dual), br))};
+        using P = detail::Pose<Q>;
+        const P z = detail::product(P{detail::to_shape<Q>(a.real), detail::to_shape<Q>(a.dual)},
+                                    P{detail::to_shape<Q>(b.real), detail::to_shape<Q>(b.dual)});
+        return {detail::to_quaternion(z.r), detail::to_quaternion(z.d)};
     }
 #endif
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
@@ -203,13 +234,6 @@ template <class V>
     return simd::mask_and(n2 >= detail::math::min_normal<T> * T(16),
                           n2 <= detail::math::max_value<T> / T(16));
 }
-
-/// A dual quaternion as two quaternion shapes (quaternion.hpp: one pose in registers, or one
-/// pose per SIMD lane).
-template <class Q>
-struct Pose {
-    Q r, d;
-};
 
 /// The result of normalize_kernel and the lanes it does not cover.
 template <class Q>

@@ -203,15 +203,37 @@ template <class T>
     return {log_dq, {T(2) * dir.length, T(2) * ul, dir.unit, m}, ok};
 }
 
-/// exp(lambda Omega) of a LogStep.
+/// exp(lambda_j Omega_j), j = 0, 1, 2: the three factors of a spline sample. Their half angles
+/// lambda_j theta_j / 2 go through the library's sincos (detail/fast_math.hpp) as one pack where
+/// there are SIMD registers (fewer instructions than three calls of libm's), then K(10) per factor
+/// (detail::screw_from_trig). A step whose screw is not representable, or an angle beyond the
+/// reduction range, takes exp() / <cmath>.
 template <class T>
-[[nodiscard]] DualQuaternion<T> exp_step(const LogStep<T>& step, T lambda) {
-    if (!step.screw_ok) {
-        return exp(lambda * step.log);
+void exp_steps(const LogStep<T>* omega, const T (&lambda)[3], DualQuaternion<T> (&a)[3]) {
+    T h[4] = {lambda[0] * omega[0].screw.angle / T(2), lambda[1] * omega[1].screw.angle / T(2),
+              lambda[2] * omega[2].screw.angle / T(2), T(0)};
+    T s[4]{};
+    T c[4]{};
+    const auto one_by_one = [&] {
+        for (int j = 0; j < 3; ++j) {
+            const SinCos<T> one = sincos(h[j]);
+            s[j] = one.sin;
+            c[j] = one.cos;
+        }
+    };
+#if DUALQUAT_SIMD
+    using P = simd::Pack<T, 16, sizeof(T) / 4>;  // four lanes
+    const SinCos<P> trig = sincos_reduced(simd::load<P>(h));
+    simd::store(s, trig.sin);
+    simd::store(c, trig.cos);
+    if (simd::any(trig.outside)) one_by_one();
+#else
+    one_by_one();
+#endif
+    for (int j = 0; j < 3; ++j) {
+        a[j] = omega[j].screw_ok ? screw_from_trig(omega[j].screw, lambda[j], s[j], c[j])
+                                 : exp(lambda[j] * omega[j].log);
     }
-    const ScrewParameters<T>& sp = step.screw;
-    return from_screw(
-        ScrewParameters<T>{lambda * sp.angle, lambda * sp.distance, sp.direction, sp.moment});
 }
 
 /// dzeta/dt of ScLERP at its value z: z log X.
@@ -752,35 +774,59 @@ template <class T>
             {u - T(1), T(1) - T(2) * u, u}};
 }
 
+/// (0, x) b for a pure dual vector x (its scalar parts are not read): pure_times per quaternion.
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> pure_product(const Pose<Q>& x, const Pose<Q>& b) noexcept {
+    return {pure_times(x.r, b.r), pure_times(x.r, b.d) + pure_times(x.d, b.r)};
+}
+/// a* x a for a pure dual vector x: the twist x moved into the frame of a (Ad of a^-1).
+template <class Q>
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> moved_into(const Pose<Q>& a, const Pose<Q>& x) noexcept {
+    return product(Pose<Q>{flip<14>(a.r), flip<14>(a.d)}, pure_product(x, a));
+}
+template <class Q, class S>
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> scaled(const S& s, const Pose<Q>& a) noexcept {
+    return {s * a.r, s * a.d};
+}
+
 /// Q_i prod exp(B~_j Omega_{i+j}) and its derivatives in u up to Order, by the body-frame
 /// recurrences of Sommer et al. (CVPR 2020), docs/math.md §10.4:
 ///   xi_j = A_j* xi_{j-1} A_j + B~'_j Omega_j,
 ///   xi'_j = A_j* xi'_{j-1} A_j + B~'_j [A_j* xi_{j-1} A_j, Omega_j] + B~''_j Omega_j,
 ///   zeta' = zeta xi, zeta'' = zeta (xi^2 + xi').
+/// The chain runs in the scalar shape (registers, as operator*); xi, xi' and Omega are pure, so
+/// their left products skip the scalar parts (pure_times).
 template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
                                                      const LogStep<T>* omega,
                                                      const CumulativeBasis<T>& k) {
-    DualQuaternion<T> z = q0;
-    DualQuaternion<T> xi{};
-    DualQuaternion<T> xi_dot{};
+    using Q = ScalarShape<T>;
+    using S = shape_scalar_t<Q>;
+    DualQuaternion<T> factor[3];
+    exp_steps(omega, k.b, factor);
+    Pose<Q> z = scalar_pose(q0);
+    Pose<Q> xi{};
+    Pose<Q> xi_dot{};
     for (int j = 0; j < 3; ++j) {
-        const DualQuaternion<T>& w = omega[j].log;
-        const DualQuaternion<T> a = exp_step(omega[j], k.b[j]);
-        z = z * a;
+        const Pose<Q> w = scalar_pose(omega[j].log);
+        const Pose<Q> a = scalar_pose(factor[j]);
+        const S d1 = from_lanes<Q>(k.d1[j]);
+        z = product(z, a);
         if constexpr (Order >= 1) {
-            const DualQuaternion<T> ac = conjugate(a);
-            const DualQuaternion<T> eta = j == 0 ? DualQuaternion<T>{} : ac * xi * a;
+            const Pose<Q> eta = j == 0 ? Pose<Q>{} : moved_into(a, xi);
             if constexpr (Order >= 2) {
-                const DualQuaternion<T> moved = j == 0 ? DualQuaternion<T>{} : ac * xi_dot * a;
-                xi_dot = moved + k.d1[j] * (eta * w - w * eta) + k.d2[j] * w;
+                const Pose<Q> moved = j == 0 ? Pose<Q>{} : moved_into(a, xi_dot);
+                const Pose<Q> bracket = pure_product(eta, w) - pure_product(w, eta);
+                xi_dot = moved + scaled(d1, bracket) + scaled(from_lanes<Q>(k.d2[j]), w);
             }
-            xi = eta + k.d1[j] * w;
+            xi = eta + scaled(d1, w);
         }
     }
-    PoseAcceleration<T> r{z, {}, {}};
-    if constexpr (Order >= 1) r.first = z * xi;
-    if constexpr (Order >= 2) r.second = z * (xi * xi + xi_dot);
+    PoseAcceleration<T> r{to_dual_quaternion(z), {}, {}};
+    if constexpr (Order >= 1) r.first = to_dual_quaternion(product(z, xi));
+    if constexpr (Order >= 2) {
+        r.second = to_dual_quaternion(product(z, product(xi, xi) + xi_dot));
+    }
     return r;
 }
 
