@@ -128,6 +128,30 @@ constexpr T trajectory_derivative_tol() {
     return is_float_v<T> ? T(2.4e-6) : T(1e-12);
 }
 
+std::vector<std::pair<dq::Interpolator, dq::TrackEnds>> every_interpolator_and_end() {
+    std::vector<std::pair<dq::Interpolator, dq::TrackEnds>> all;
+    for (dq::Interpolator kind : {dq::Interpolator::seplerp, dq::Interpolator::dlb,
+                                  dq::Interpolator::sclerp, dq::Interpolator::kenlerp}) {
+        for (dq::TrackEnds ends :
+             {dq::TrackEnds::clamp, dq::TrackEnds::loop, dq::TrackEnds::extrapolate}) {
+            all.emplace_back(kind, ends);
+        }
+    }
+    return all;
+}
+
+/// A track's batch sample runs the scalar functions' formulas in SIMD lanes (batch.hpp): the same
+/// bits with IEEE arithmetic as written; where the compiler contracts multiply-adds (-mfma) or
+/// reassociates (-ffast-math) the two round differently, so there within 16 eps.
+template <class T>
+constexpr T batch_tol() {
+#if defined(__FAST_MATH__) || defined(__FMA__)
+    return T(16) * std::numeric_limits<T>::epsilon();
+#else
+    return T(0);
+#endif
+}
+
 }  // namespace
 
 TEST_SUITE("trajectory") {
@@ -445,15 +469,19 @@ TEST_SUITE("trajectory") {
         }
     }
 
-    TEST_CASE_TEMPLATE("batch sampling equals scalar sampling, sorted or not", T, float, double) {
+    TEST_CASE_TEMPLATE("batch sampling equals scalar sampling, sorted or not, every interpolator",
+                       T, float, double) {
         Rng rng{24};
         const std::size_t n = 200;
         const std::vector<DQ<T>> keys = random_keys<T>(rng, n);
         const std::vector<T> times = random_times<T>(rng, n);
-        for (dq::TrackEnds ends :
-             {dq::TrackEnds::clamp, dq::TrackEnds::loop, dq::TrackEnds::extrapolate}) {
+        for (auto [kind, ends] : every_interpolator_and_end()) {
+            CAPTURE(int(kind));
+            CAPTURE(int(ends));
             dq::TrackOptions<T> o;
+            o.interpolator = kind;
             o.ends = ends;
+            o.beta = T(0.5);  // KenLERP halfway between SEP and ScLERP
             const dq::Track<T> tr = make_track<T>(times, keys, o);
             std::vector<T> q;
             q.reserve(3100);
@@ -473,9 +501,10 @@ TEST_SUITE("trajectory") {
                 for (std::size_t k = 0; k < qs->size(); ++k) {
                     CAPTURE(k);
                     const T t = (*qs)[k];
-                    CHECK(out[k] == approx_dq(dq::sample(tr, t), T(0)));
+                    CHECK(out[k] == approx_dq(dq::sample(tr, t), batch_tol<T>()));
+                    CHECK(outv[k].pose == approx_dq(out[k], T(0)));
                     CHECK(outv[k].derivative ==
-                          approx_dq(dq::sample_velocity(tr, t).derivative, T(0)));
+                          approx_dq(dq::sample_velocity(tr, t).derivative, batch_tol<T>()));
                 }
             }
         }

@@ -171,6 +171,23 @@ struct AosIn {
     [[nodiscard]] bool non_null() const noexcept { return p != nullptr; }
     void prefetch(std::size_t i) const noexcept { batch_prefetch(p + i); }
 };
+/// Poses picked by index, p[index[i]] (a track's key pairs, trajectory.hpp): gathered in AoS
+/// order, then moved into lanes as AosIn does.
+template <class T>
+struct IndexedIn {
+    const DualQuaternion<T>* p;
+    const std::size_t* index;
+    template <class V>
+    [[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load(std::size_t i) const noexcept {
+        constexpr std::size_t N = simd::lane_traits<V>::size;
+        DualQuaternion<T> g[N];
+        for (std::size_t j = 0; j < N; ++j) g[j] = p[index[i + j]];
+        return load_poses<V>(g);
+    }
+    [[nodiscard]] DualQuaternion<T> get(std::size_t i) const noexcept { return p[index[i]]; }
+    [[nodiscard]] bool non_null() const noexcept { return p != nullptr && index != nullptr; }
+    void prefetch(std::size_t) const noexcept {}  // neighbouring keys: already in cache
+};
 template <class T>
 struct AosOut {
     DualQuaternion<T>* p;
@@ -576,29 +593,33 @@ inline namespace DUALQUAT_ABI {
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
             DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<true>("batch::sclerp", detail::SclerpOp{}, a, b, t, out, n);
+    ::dualquat::detail::pairs<true>("batch::sclerp", ::dualquat::detail::SclerpOp{}, a, b, t, out,
+                                    n);
 }
 /// @brief out[i] = sclerp(a[i], b[i], t) for i < n: one t for the whole batch.
 template <class T>
 void sclerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
             DualQuaternion<T>* out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::sclerp", detail::SclerpOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::sclerp", ::dualquat::detail::SclerpOp{}, a, b, &shared,
+                                     out, n);
 }
 /// @brief sclerp on eight component arrays (batch::Components), t per element.
 template <class T>
-void sclerp(detail::type_identity_t<Components<const T>> a,
-            detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
-            std::size_t n) {
-    detail::pairs<true>("batch::sclerp", detail::SclerpOp{}, a, b, t, out, n);
+void sclerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+            ::dualquat::detail::type_identity_t<Components<const T>> b, const T* t,
+            Components<T> out, std::size_t n) {
+    ::dualquat::detail::pairs<true>("batch::sclerp", ::dualquat::detail::SclerpOp{}, a, b, t, out,
+                                    n);
 }
 /// @brief sclerp on eight component arrays, one t for the batch.
 template <class T>
-void sclerp(detail::type_identity_t<Components<const T>> a,
-            detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
-            std::size_t n) {
+void sclerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+            ::dualquat::detail::type_identity_t<Components<const T>> b, scalar_t<T> t,
+            Components<T> out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::sclerp", detail::SclerpOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::sclerp", ::dualquat::detail::SclerpOp{}, a, b, &shared,
+                                     out, n);
 }
 
 /// @brief out[i] = seplerp(a[i], b[i], t[i]) for i < n.
@@ -606,29 +627,33 @@ void sclerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t,
              DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<true>("batch::seplerp", detail::SeplerpOp{}, a, b, t, out, n);
+    ::dualquat::detail::pairs<true>("batch::seplerp", ::dualquat::detail::SeplerpOp{}, a, b, t, out,
+                                    n);
 }
 /// @brief out[i] = seplerp(a[i], b[i], t) for i < n.
 template <class T>
 void seplerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
              DualQuaternion<T>* out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::seplerp", detail::SeplerpOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::seplerp", ::dualquat::detail::SeplerpOp{}, a, b,
+                                     &shared, out, n);
 }
 /// @brief seplerp on eight component arrays, t per element.
 template <class T>
-void seplerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
-             std::size_t n) {
-    detail::pairs<true>("batch::seplerp", detail::SeplerpOp{}, a, b, t, out, n);
+void seplerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+             ::dualquat::detail::type_identity_t<Components<const T>> b, const T* t,
+             Components<T> out, std::size_t n) {
+    ::dualquat::detail::pairs<true>("batch::seplerp", ::dualquat::detail::SeplerpOp{}, a, b, t, out,
+                                    n);
 }
 /// @brief seplerp on eight component arrays, one t for the batch.
 template <class T>
-void seplerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
-             std::size_t n) {
+void seplerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+             ::dualquat::detail::type_identity_t<Components<const T>> b, scalar_t<T> t,
+             Components<T> out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::seplerp", detail::SeplerpOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::seplerp", ::dualquat::detail::SeplerpOp{}, a, b,
+                                     &shared, out, n);
 }
 
 /// @brief out[i] = dlb(a[i], b[i], t[i]) for i < n.
@@ -636,29 +661,31 @@ void seplerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, DualQuaternion<T>* out,
          std::size_t n) {
-    detail::pairs<true>("batch::dlb", detail::DlbOp{}, a, b, t, out, n);
+    ::dualquat::detail::pairs<true>("batch::dlb", ::dualquat::detail::DlbOp{}, a, b, t, out, n);
 }
 /// @brief out[i] = dlb(a[i], b[i], t) for i < n.
 template <class T>
 void dlb(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
          DualQuaternion<T>* out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::dlb", detail::DlbOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::dlb", ::dualquat::detail::DlbOp{}, a, b, &shared, out,
+                                     n);
 }
 /// @brief dlb on eight component arrays, t per element.
 template <class T>
-void dlb(detail::type_identity_t<Components<const T>> a,
-         detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
+void dlb(::dualquat::detail::type_identity_t<Components<const T>> a,
+         ::dualquat::detail::type_identity_t<Components<const T>> b, const T* t, Components<T> out,
          std::size_t n) {
-    detail::pairs<true>("batch::dlb", detail::DlbOp{}, a, b, t, out, n);
+    ::dualquat::detail::pairs<true>("batch::dlb", ::dualquat::detail::DlbOp{}, a, b, t, out, n);
 }
 /// @brief dlb on eight component arrays, one t for the batch.
 template <class T>
-void dlb(detail::type_identity_t<Components<const T>> a,
-         detail::type_identity_t<Components<const T>> b, scalar_t<T> t, Components<T> out,
-         std::size_t n) {
+void dlb(::dualquat::detail::type_identity_t<Components<const T>> a,
+         ::dualquat::detail::type_identity_t<Components<const T>> b, scalar_t<T> t,
+         Components<T> out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::dlb", detail::DlbOp{}, a, b, &shared, out, n);
+    ::dualquat::detail::pairs<false>("batch::dlb", ::dualquat::detail::DlbOp{}, a, b, &shared, out,
+                                     n);
 }
 
 /// @brief out[i] = kenlerp(a[i], b[i], t[i], beta) for i < n (one beta for the batch).
@@ -666,31 +693,33 @@ void dlb(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, const T* t, scalar_t<T> beta,
              DualQuaternion<T>* out, std::size_t n) {
-    detail::pairs<true>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, t, out, n);
+    ::dualquat::detail::pairs<true>(
+        "batch::kenlerp", ::dualquat::detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, t, out, n);
 }
 /// @brief out[i] = kenlerp(a[i], b[i], t, beta) for i < n.
 template <class T>
 void kenlerp(const DualQuaternion<T>* a, const DualQuaternion<T>* b, scalar_t<T> t,
              scalar_t<T> beta, DualQuaternion<T>* out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared,
-                         out, n);
+    ::dualquat::detail::pairs<false>(
+        "batch::kenlerp", ::dualquat::detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared, out, n);
 }
 /// @brief kenlerp on eight component arrays, t per element.
 template <class T>
-void kenlerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, const T* t, scalar_t<T> beta,
-             Components<T> out, std::size_t n) {
-    detail::pairs<true>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, t, out, n);
+void kenlerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+             ::dualquat::detail::type_identity_t<Components<const T>> b, const T* t,
+             scalar_t<T> beta, Components<T> out, std::size_t n) {
+    ::dualquat::detail::pairs<true>(
+        "batch::kenlerp", ::dualquat::detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, t, out, n);
 }
 /// @brief kenlerp on eight component arrays, one t for the batch.
 template <class T>
-void kenlerp(detail::type_identity_t<Components<const T>> a,
-             detail::type_identity_t<Components<const T>> b, scalar_t<T> t, scalar_t<T> beta,
-             Components<T> out, std::size_t n) {
+void kenlerp(::dualquat::detail::type_identity_t<Components<const T>> a,
+             ::dualquat::detail::type_identity_t<Components<const T>> b, scalar_t<T> t,
+             scalar_t<T> beta, Components<T> out, std::size_t n) {
     const T shared = t;
-    detail::pairs<false>("batch::kenlerp", detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared,
-                         out, n);
+    ::dualquat::detail::pairs<false>(
+        "batch::kenlerp", ::dualquat::detail::KenlerpOp<T>{{{{}, T(beta)}}}, a, b, &shared, out, n);
 }
 
 /// @brief out[i] = normalize(in[i]) for i < n (dual_quaternion.hpp).
@@ -699,20 +728,24 @@ void kenlerp(detail::type_identity_t<Components<const T>> a,
 template <class T>
 void normalize(const DualQuaternion<T>* in, DualQuaternion<T>* out, std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (in && out), "batch::normalize: null pointer");
-    DUALQUAT_ASSERT(detail::all_normalizable(detail::AosIn<T>{in}, n),
+    DUALQUAT_ASSERT(::dualquat::detail::all_normalizable(::dualquat::detail::AosIn<T>{in}, n),
                     "batch::normalize: a real part is zero or not finite; "
                     "use try_normalize() for data that may be degenerate");
-    detail::normalize_loop<detail::ShortLanes<T>>(detail::AosIn<T>{in}, detail::AosOut<T>{out}, n);
+    ::dualquat::detail::normalize_loop<::dualquat::detail::ShortLanes<T>>(
+        ::dualquat::detail::AosIn<T>{in}, ::dualquat::detail::AosOut<T>{out}, n);
 }
 /// @brief normalize on eight component arrays.
 template <class T>
-void normalize(detail::type_identity_t<Components<const T>> in, Components<T> out, std::size_t n) {
-    DUALQUAT_ASSERT(n == 0 || (detail::non_null(in) && detail::non_null(out)),
-                    "batch::normalize: null pointer");
-    DUALQUAT_ASSERT(detail::all_normalizable(detail::SoaIn<T>{in}, n),
+void normalize(::dualquat::detail::type_identity_t<Components<const T>> in, Components<T> out,
+               std::size_t n) {
+    DUALQUAT_ASSERT(
+        n == 0 || (::dualquat::detail::non_null(in) && ::dualquat::detail::non_null(out)),
+        "batch::normalize: null pointer");
+    DUALQUAT_ASSERT(::dualquat::detail::all_normalizable(::dualquat::detail::SoaIn<T>{in}, n),
                     "batch::normalize: a real part is zero or not finite; "
                     "use try_normalize() for data that may be degenerate");
-    detail::normalize_loop<detail::ShortLanes<T>>(detail::SoaIn<T>{in}, detail::SoaOut<T>{out}, n);
+    ::dualquat::detail::normalize_loop<::dualquat::detail::ShortLanes<T>>(
+        ::dualquat::detail::SoaIn<T>{in}, ::dualquat::detail::SoaOut<T>{out}, n);
 }
 
 /// @brief out[i] = transform_point(pose, p[i]) = R p[i] + t for i < n: many points, one pose.
@@ -721,9 +754,10 @@ template <class T>
 void transform_point(const DualQuaternion<T>& pose, const Vector3<T>* p, Vector3<T>* out,
                      std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (p && out), "batch::transform_point: null pointer");
-    using V = detail::ShortLanes<T>;
-    const DualQuaternion<V> z = detail::splat_pose<V>(pose);
-    detail::transform_loop<V>([&z](std::size_t, std::size_t = 0) noexcept { return z; }, p, out, n);
+    using V = ::dualquat::detail::ShortLanes<T>;
+    const DualQuaternion<V> z = ::dualquat::detail::splat_pose<V>(pose);
+    ::dualquat::detail::transform_loop<V>([&z](std::size_t, std::size_t = 0) noexcept { return z; },
+                                          p, out, n);
 }
 
 /// @brief out[i] = transform_point(pose[i], p[i]) for i < n: one pose per point.
@@ -732,8 +766,8 @@ template <class T>
 void transform_point(const DualQuaternion<T>* pose, const Vector3<T>* p, Vector3<T>* out,
                      std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (pose && p && out), "batch::transform_point: null pointer");
-    detail::transform_loop<detail::ShortLanes<T>>(detail::PosesAt<detail::ShortLanes<T>, T>{pose},
-                                                  p, out, n);
+    ::dualquat::detail::transform_loop<::dualquat::detail::ShortLanes<T>>(
+        ::dualquat::detail::PosesAt<::dualquat::detail::ShortLanes<T>, T>{pose}, p, out, n);
 }
 
 }  // namespace DUALQUAT_ABI

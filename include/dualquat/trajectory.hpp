@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include <dualquat/batch.hpp>
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
 #include <dualquat/dual_quaternion.hpp>
@@ -547,27 +548,82 @@ template <Interpolator K, class T>
     }
 }
 
+/// d zeta / dt of segment s at its value z (zero where a clamped end holds): the derivative in u
+/// from the interval's rates, divided by the interval, d/dt = (d/du) / (t_{i+1} - t_i).
+template <Interpolator K, class T>
+[[nodiscard]] DualQuaternion<T> track_derivative(const Track<T>& track, const TrackSpot<T>& s,
+                                                 const DualQuaternion<T>& z) {
+    if (s.hold) return {};
+    const SegmentRates<T>& rates = track.rates()[s.i];
+    DualQuaternion<T> d{};
+    if constexpr (K == Interpolator::seplerp) {
+        d = seplerp_derivative(z, rates);
+    } else if constexpr (K == Interpolator::sclerp) {
+        d = sclerp_derivative(z, rates);
+    } else {
+        d = kenlerp_derivative(z, rates, track.options().beta);
+    }
+    return s.inv_dt * d;
+}
+
 template <Interpolator K, class T>
 [[nodiscard]] PoseVelocity<T> track_velocity(const Track<T>& track, const TrackSpot<T>& s) {
     const DualQuaternion<T>& a = track.poses()[s.i];
     if (s.hold) return {a, DualQuaternion<T>{}};
-    PoseVelocity<T> m{};
-    // The value by the interpolator itself, the derivative from the interval's rates.
     if constexpr (K == Interpolator::dlb) {
-        m = dlb_velocity(a, track.poses()[s.i + 1], s.u);
+        PoseVelocity<T> m = dlb_velocity(a, track.poses()[s.i + 1], s.u);
+        m.derivative = s.inv_dt * m.derivative;
+        return m;
     } else {
-        m.pose = track_value<K>(track, s);
-        const SegmentRates<T>& rates = track.rates()[s.i];
-        if constexpr (K == Interpolator::seplerp) {
-            m.derivative = seplerp_derivative(m.pose, rates);
-        } else if constexpr (K == Interpolator::sclerp) {
-            m.derivative = sclerp_derivative(m.pose, rates);
-        } else {
-            m.derivative = kenlerp_derivative(m.pose, rates, track.options().beta);
+        // The value by the interpolator itself, the derivative from the interval's rates.
+        const DualQuaternion<T> z = track_value<K>(track, s);
+        return {z, track_derivative<K>(track, s, z)};
+    }
+}
+
+/// The batch kernel of an interpolator (batch.hpp).
+template <Interpolator K, class T>
+[[nodiscard]] auto batch_op(const Track<T>& track) {
+    if constexpr (K == Interpolator::seplerp) {
+        return SeplerpOp{};
+    } else if constexpr (K == Interpolator::dlb) {
+        return DlbOp{};
+    } else if constexpr (K == Interpolator::sclerp) {
+        return SclerpOp{};
+    } else {
+        return KenlerpOp<T>{{{{}, track.options().beta}}};
+    }
+}
+
+/// The batch samples, 64 times at a time: their key intervals (galloping from the previous
+/// one: O(1) amortized for sorted times), then the interpolator's batch kernel on the key pairs
+/// (SIMD lanes, the scalar function's formulas: the same values as sample(track, t)), then
+/// emit(k, spot, value) per time; a held end emits its key.
+template <Interpolator K, class T, class Emit>
+void sample_in_blocks(const Track<T>& track, const T* times, std::size_t n, const Emit& emit) {
+    constexpr std::size_t block = 64;
+    TrackSpot<T> spot[block];
+    std::size_t ia[block];
+    std::size_t ib[block];
+    T u[block];
+    DualQuaternion<T> z[block];
+    const DualQuaternion<T>* poses = track.poses().data();
+    std::size_t hint = 0;
+    for (std::size_t k0 = 0; k0 < n; k0 += block) {
+        const std::size_t m = std::min(block, n - k0);
+        for (std::size_t j = 0; j < m; ++j) {
+            spot[j] = locate(track, times[k0 + j], hint, true);
+            hint = spot[j].hold ? hint : spot[j].i;
+            ia[j] = spot[j].i;
+            ib[j] = spot[j].hold ? spot[j].i : spot[j].i + 1;
+            u[j] = spot[j].u;
+        }
+        checked_pair_loop<true>("sample(track)", batch_op<K>(track), IndexedIn<T>{poses, ia},
+                                IndexedIn<T>{poses, ib}, u, AosOut<T>{z}, m);
+        for (std::size_t j = 0; j < m; ++j) {
+            emit(k0 + j, spot[j], spot[j].hold ? poses[ia[j]] : z[j]);
         }
     }
-    m.derivative = s.inv_dt * m.derivative;  // d/dt = (d/du) / (t_{i+1} - t_i)
-    return m;
 }
 
 /// f(std::integral_constant<Interpolator, kind>{}): the interpolator chosen once, outside the
@@ -617,29 +673,41 @@ template <class T>
 }
 
 /// @brief sample() at n times into out[0..n). Any order; for sorted (non-decreasing) times the
-/// lookup costs O(1) amortized (the search starts from the previous sample's key interval).
+/// lookup costs O(1) amortized (the search starts from the previous sample's key interval). The
+/// values come from the interpolator's batch kernel (batch.hpp: several times in SIMD lanes),
+/// which runs the scalar function's formulas: the results are those of sample(track, t) (to
+/// the last bit where the compiler does not contract multiply-adds).
 /// @pre times and out point to n elements (out may not alias times).
 template <class T>
 void sample(const Track<T>& track, const T* times, DualQuaternion<T>* out, std::size_t n) {
     detail::with_interpolator(track.options().interpolator, [&](auto kind) {
-        std::size_t hint = 0;
-        for (std::size_t k = 0; k < n; ++k) {
-            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
-            hint = s.hold ? hint : s.i;
-            out[k] = detail::track_value<decltype(kind)::value>(track, s);
-        }
+        detail::sample_in_blocks<decltype(kind)::value>(
+            track, times, n,
+            [out](std::size_t k, const detail::TrackSpot<T>&, const DualQuaternion<T>& z) {
+                out[k] = z;
+            });
     });
 }
 
-/// @brief sample_velocity() at n times into out[0..n), with the lookup of the batch sample().
+/// @brief sample_velocity() at n times into out[0..n), with the lookup and (but for DLB, whose
+/// derivative needs its blend) the batch kernels of the batch sample().
 template <class T>
 void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out, std::size_t n) {
     detail::with_interpolator(track.options().interpolator, [&](auto kind) {
-        std::size_t hint = 0;
-        for (std::size_t k = 0; k < n; ++k) {
-            const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
-            hint = s.hold ? hint : s.i;
-            out[k] = detail::track_velocity<decltype(kind)::value>(track, s);
+        constexpr Interpolator K = decltype(kind)::value;
+        if constexpr (K == Interpolator::dlb) {  // its derivative needs the blend, not the value
+            std::size_t hint = 0;
+            for (std::size_t k = 0; k < n; ++k) {
+                const detail::TrackSpot<T> s = detail::locate(track, times[k], hint, true);
+                hint = s.hold ? hint : s.i;
+                out[k] = detail::track_velocity<K>(track, s);
+            }
+        } else {
+            detail::sample_in_blocks<K>(track, times, n,
+                                        [&track, out](std::size_t k, const detail::TrackSpot<T>& s,
+                                                      const DualQuaternion<T>& z) {
+                                            out[k] = {z, detail::track_derivative<K>(track, s, z)};
+                                        });
         }
     });
 }
