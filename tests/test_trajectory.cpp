@@ -1000,10 +1000,11 @@ TEST_SUITE("trajectory") {
 
 TEST_SUITE("trajectory") {
     TEST_CASE_TEMPLATE(
-        "spline steps whose screw moment overflows use exp (rotations near the underflow)", T,
-        float, double) {
+        "spline steps whose screw moment overflows are their translation (rotations near the "
+        "underflow)",
+        T, float, double) {
         // A rotation of 2 * 1e-39 (float, subnormal) or 2 * 1e-309 (double) with a sideways
-        // translation of 10: the moment u_perp / |omega| overflows, the step takes exp().
+        // translation of 10: the moment u_perp / |omega| overflows, the step is the translation.
         const T tiny = is_float_v<T> ? T(1e-39) : T(1e-309);
         const DQ<T> q1 = dq::from_rotation_translation(dq::Quaternion<T>{T(1), tiny, T(0), T(0)},
                                                        dq::Vector3<T>{T(0), T(10), T(0)});
@@ -1014,8 +1015,9 @@ TEST_SUITE("trajectory") {
         const std::vector<DQ<T>> c_exact = {DQ<T>::identity(), q1_exact, q2, q3, DQ<T>::identity()};
         const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, dq::SplineForm::coupled);
         const dq::CubicBSpline<T> e = make_spline(T(0), T(1), c_exact, dq::SplineForm::coupled);
-        REQUIRE(!s.steps()[0].screw_ok);  // the branch under test
-        REQUIRE(e.steps()[0].screw_ok);
+        // The branch under test: the step's moment overflowed, it is the translation 2 u.
+        REQUIRE(s.steps()[0].screw.angle == T(0));
+        REQUIRE(e.steps()[0].screw.angle == T(0));
         for (T t : {T(0.2), T(0.9), T(1.4)}) {
             CAPTURE(t);
             const dq::PoseAcceleration<T> a = dq::sample_acceleration(s, t);

@@ -31,23 +31,6 @@ struct ScrewParameters {
 using ScrewParametersf = ScrewParameters<float>;   ///< ScrewParameters in float
 using ScrewParametersd = ScrewParameters<double>;  ///< ScrewParameters in double
 
-namespace detail {
-inline namespace DUALQUAT_ABI {
-/// K(10) with the sine and cosine of theta / 2 given (s, c), the angle scaled by lambda:
-/// r = (c, s l), d = (-h s, s m + h c l) with h = lambda d / 2. from_screw() is lambda = 1;
-/// the splines' factors exp(lambda Omega) (trajectory.hpp) find their sines three at a time.
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> screw_from_trig(
-    const ScrewParameters<T>& screw, T lambda, T s, T c) noexcept {
-    const Vector3<T>& l = screw.direction;
-    const T half_d = lambda * screw.distance / T(2);
-    const Vector3<T> rv = s * l;
-    const Vector3<T> dv = s * screw.moment + (half_d * c) * l;
-    return {{c, rv.x, rv.y, rv.z}, {-half_d * s, dv.x, dv.y, dv.z}};
-}
-}  // namespace DUALQUAT_ABI
-}  // namespace detail
-
 inline namespace DUALQUAT_ABI {
 
 /// @brief The unit dual quaternion of a screw (K(10), correct in the article):
@@ -58,12 +41,16 @@ inline namespace DUALQUAT_ABI {
 template <class T>
 [[nodiscard]] DualQuaternion<T> from_screw(const ScrewParameters<T>& screw) {
     const Vector3<T>& l = screw.direction;
+    const Vector3<T>& m = screw.moment;
     DUALQUAT_ASSERT(detail::math::fabs(dot(l, l) - T(1)) <= Tolerance<T>::unit(),
                     "from_screw: the direction must be a unit vector");
     const T h = screw.angle / T(2);
     const T c = detail::math::cos(h);  // glibc's sincos is as fast here: not in a dependency chain
     const T s = detail::math::sin(h);
-    const DualQuaternion<T> z = detail::screw_from_trig(screw, T(1), s, c);
+    const T half_d = screw.distance / T(2);
+    const Vector3<T> rv = s * l;
+    const Vector3<T> dv = s * m + (half_d * c) * l;
+    const DualQuaternion<T> z = {{c, rv.x, rv.y, rv.z}, {-half_d * s, dv.x, dv.y, dv.z}};
     // l . m = 0 is checked where it matters: it enters the result as
     // r . d = sin^2(theta / 2) (l . m), which is_unit() weighs against the translation. (l . m
     // against |m| alone rejects to_screw()'s own output at |t| = 1e6 in float: there m carries a

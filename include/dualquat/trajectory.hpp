@@ -169,18 +169,23 @@ template <class T>
     return {log(normalize(conjugate(a) * (sg * b))), translation(b) - translation(a)};
 }
 
-/// A log Omega = omega + eps u (pure dual vector) of the splines, with its screw (theta, d, l, m)
-/// so that exp(lambda Omega) = from_screw(lambda theta, lambda d, l, m) (K(13): the power scales
-/// angle and distance and keeps the axis): one sincos and a few products per factor instead of
-/// exp's norm, sincos and series, with the axis found once per step. From log = 1/2 (theta l,
-/// d l + theta m): theta = 2 |omega|, l = omega / |omega|, d = 2 u . l, m = u_perp / |omega|;
-/// omega = 0 is a translation by 2 u. `screw_ok` is false where m is not representable (|omega|
-/// below |u_perp| / max: rotations of 1e-30 rad and less with a translation); those steps use exp.
+/// A log Omega = omega + eps u (pure dual vector) of the splines as a dual angle times a line,
+///   Omega = phi L,   phi = (theta + eps d) / 2,   L = (0, l) + eps (0, m),
+/// from the screw (theta, d, l, m) of exp(Omega) (log = 1/2 (theta l, d l + theta m)):
+/// theta = 2 |omega|, l = omega / |omega|, d = 2 u . l, m = u_perp / |omega|; omega = 0 is the
+/// translation by 2 u (theta = 0, l = u / |u|, m = 0). L is a unit line (|l| = 1, l . m = 0,
+/// so L^2 = -1), which makes exp(lambda Omega) = cos(lambda phi) + sin(lambda phi) L (K(13):
+/// the power scales the dual angle and keeps the line), and the spline's products by it
+/// combinations of one product with L (cumulative_product).
+/// Where m is not representable (|omega| below |u_perp| / max: a rotation below 1e-32 rad in
+/// float, 1e-300 in double, with a translation) the step is taken as its translation 2 u: the
+/// rotation it leaves out moves no output by more than |omega| |t| (about 1e-26 absolute),
+/// far below rounding.
 template <class T>
 struct LogStep {
-    DualQuaternion<T> log;
-    ScrewParameters<T> screw;
-    bool screw_ok;
+    DualQuaternion<T> log;     ///< Omega
+    ScrewParameters<T> screw;  ///< (theta, d, l, m)
+    DualQuaternion<T> line;    ///< L
 };
 
 template <class T>
@@ -188,53 +193,23 @@ template <class T>
     const Vector3<T> w = vector_part(log_dq.real);
     const Vector3<T> u = vector_part(log_dq.dual);
     const Vector3<T> zero{T(0), T(0), T(0)};
-    if (w == zero) {
-        if (u == zero) {
-            return {log_dq, {T(0), T(0), {T(0), T(0), T(1)}, zero}, true};
-        }
+    const auto step = [&log_dq](const ScrewParameters<T>& sp) {
+        return LogStep<T>{log_dq, sp, {pure(sp.direction), pure(sp.moment)}};
+    };
+    const auto translation_step = [&]() {
+        if (u == zero) return step({T(0), T(0), {T(0), T(0), T(1)}, zero});
         const Direction<T> dir = unit_direction(u);
-        return {log_dq, {T(0), T(2) * dir.length, dir.unit, zero}, true};
-    }
+        return step({T(0), T(2) * dir.length, dir.unit, zero});
+    };
+    if (w == zero) return translation_step();
     const Direction<T> dir = unit_direction(w);
     const T ul = dot(u, dir.unit);
     const Vector3<T> m = (u - ul * dir.unit) / dir.length;
-    const bool ok = ::dualquat::detail::math::isfinite(m.x) &&
-                    ::dualquat::detail::math::isfinite(m.y) &&
-                    ::dualquat::detail::math::isfinite(m.z);
-    return {log_dq, {T(2) * dir.length, T(2) * ul, dir.unit, m}, ok};
-}
-
-/// exp(lambda_j Omega_j), j = 0, 1, 2: the three factors of a spline sample. Their half angles
-/// lambda_j theta_j / 2 go through the library's sincos (detail/fast_math.hpp) as one pack where
-/// there are SIMD registers (fewer instructions than three calls of libm's), then K(10) per factor
-/// (detail::screw_from_trig). A step whose screw is not representable, or an angle beyond the
-/// reduction range, takes exp() / <cmath>.
-template <class T>
-void exp_steps(const LogStep<T>* omega, const T (&lambda)[3], DualQuaternion<T> (&a)[3]) {
-    T h[4] = {lambda[0] * omega[0].screw.angle / T(2), lambda[1] * omega[1].screw.angle / T(2),
-              lambda[2] * omega[2].screw.angle / T(2), T(0)};
-    T s[4]{};
-    T c[4]{};
-    const auto one_by_one = [&] {
-        for (int j = 0; j < 3; ++j) {
-            const SinCos<T> one = sincos(h[j]);
-            s[j] = one.sin;
-            c[j] = one.cos;
-        }
-    };
-#if DUALQUAT_SIMD
-    using P = simd::Pack<T, 16, sizeof(T) / 4>;  // four lanes
-    const SinCos<P> trig = sincos_reduced(simd::load<P>(h));
-    simd::store(s, trig.sin);
-    simd::store(c, trig.cos);
-    if (simd::any(trig.outside)) one_by_one();
-#else
-    one_by_one();
-#endif
-    for (int j = 0; j < 3; ++j) {
-        a[j] = omega[j].screw_ok ? screw_from_trig(omega[j].screw, lambda[j], s[j], c[j])
-                                 : exp(lambda[j] * omega[j].log);
+    if (!(::dualquat::detail::math::isfinite(m.x) && ::dualquat::detail::math::isfinite(m.y) &&
+          ::dualquat::detail::math::isfinite(m.z))) {
+        return translation_step();
     }
+    return step({T(2) * dir.length, T(2) * ul, dir.unit, m});
 }
 
 /// dzeta/dt of ScLERP at its value z: z log X.
@@ -842,73 +817,119 @@ template <class T>
             {u - T(1), T(1) - T(2) * u, u}};
 }
 
-/// (0, x) b for a pure dual vector x (its scalar parts are not read): pure_times per quaternion.
-template <class Q>
-[[nodiscard]] DUALQUAT_INLINE Pose<Q> pure_product(const Pose<Q>& x, const Pose<Q>& b) noexcept {
-    return {pure_times(x.r, b.r), pure_times(x.r, b.d) + pure_times(x.d, b.r)};
-}
-/// a* x a for a pure dual vector x: the twist x moved into the frame of a (Ad of a^-1).
-template <class Q>
-[[nodiscard]] DUALQUAT_INLINE Pose<Q> moved_into(const Pose<Q>& a, const Pose<Q>& x) noexcept {
-    return product(Pose<Q>{flip<14>(a.r), flip<14>(a.d)}, pure_product(x, a));
-}
-template <class Q, class S>
-[[nodiscard]] DUALQUAT_INLINE Pose<Q> scaled(const S& s, const Pose<Q>& a) noexcept {
-    return {s * a.r, s * a.d};
+/// The basis with its derivatives in time: d/dt = (d/du) / h for a segment of duration h, so the
+/// products below give time derivatives directly.
+template <class T>
+[[nodiscard]] constexpr CumulativeBasis<T> in_time(CumulativeBasis<T> k, T inv_h) noexcept {
+    for (int j = 0; j < 3; ++j) {
+        k.d1[j] = k.d1[j] * inv_h;
+        k.d2[j] = k.d2[j] * (inv_h * inv_h);
+    }
+    return k;
 }
 
-/// Q_i prod exp(B~_j Omega_{i+j}) and its derivatives in u up to Order, by the body-frame
-/// recurrences of Sommer et al. (CVPR 2020), docs/math.md §10.4:
-///   xi_j = A_j* xi_{j-1} A_j + B~'_j Omega_j,
-///   xi'_j = A_j* xi'_{j-1} A_j + B~'_j [A_j* xi_{j-1} A_j, Omega_j] + B~''_j Omega_j,
-///   zeta' = zeta xi, zeta'' = zeta (xi^2 + xi').
-/// The chain runs in the scalar shape (registers, as operator*); xi, xi' and Omega are pure, so
-/// their left products skip the scalar parts (pure_times).
+/// (a + eps b) x for a dual number (two shape scalars) and a pose in a shape.
+template <class S, class Q>
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> dual_scaled(const S& a, const S& b,
+                                                  const Pose<Q>& x) noexcept {
+    return {a * x.r, a * x.d + b * x.r};
+}
+
+/// zeta = Q_i A_1 A_2 A_3 with A_j = exp(B~_j Omega_j) = cos(B~_j phi_j) + sin(B~_j phi_j) L_j,
+/// and its derivatives up to Order (in u, or in time with in_time()), docs/math.md §10.4. Left
+/// to right, with z_j = z_{j-1} A_j, A_j' = B~_j' Omega_j A_j and Omega_j = phi_j L_j commuting
+/// with A_j:
+///   z_j'  = (z_{j-1}' + B~_j' z_{j-1} Omega_j) A_j,
+///   z_j'' = (z_{j-1}'' + 2 B~_j' z_{j-1}' Omega_j + B~_j'' z_{j-1} Omega_j
+///            + B~_j'^2 z_{j-1} Omega_j^2) A_j,
+/// and X A_j = cos X + sin (X L_j). With L_j^2 = -1 every X L_j there is a combination of
+/// z L_j, z' L_j and z'' L_j: one dual-quaternion product each per factor (five for value and
+/// velocity, where the textbook's product rule takes twelve and the body-frame recurrence of
+/// Sommer et al. eight), the rest dual numbers times poses. Runs in the scalar shape
+/// (registers, as operator*); the three sines are one pack of the library's sincos where
+/// there are SIMD registers (<cmath> for an angle beyond its reduction range).
 template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
                                                      const LogStep<T>* omega,
                                                      const CumulativeBasis<T>& k) {
     using Q = ScalarShape<T>;
-    using S = shape_scalar_t<Q>;
-    DualQuaternion<T> factor[3];
-    exp_steps(omega, k.b, factor);
-    Pose<Q> z = scalar_pose(q0);
-    Pose<Q> xi{};
-    Pose<Q> xi_dot{};
-    for (int j = 0; j < 3; ++j) {
-        const Pose<Q> w = scalar_pose(omega[j].log);
-        const Pose<Q> a = scalar_pose(factor[j]);
-        const S d1 = from_lanes<Q>(k.d1[j]);
-        z = product(z, a);
-        if constexpr (Order >= 1) {
-            const Pose<Q> eta = j == 0 ? Pose<Q>{} : moved_into(a, xi);
-            if constexpr (Order >= 2) {
-                const Pose<Q> moved = j == 0 ? Pose<Q>{} : moved_into(a, xi_dot);
-                const Pose<Q> bracket = pure_product(eta, w) - pure_product(w, eta);
-                xi_dot = moved + scaled(d1, bracket) + scaled(from_lanes<Q>(k.d2[j]), w);
-            }
-            xi = eta + scaled(d1, w);
+    const auto lanes = [](T x) { return from_lanes<Q>(x); };
+    T h[4] = {k.b[0] * omega[0].screw.angle / T(2), k.b[1] * omega[1].screw.angle / T(2),
+              k.b[2] * omega[2].screw.angle / T(2), T(0)};
+    T sn[4]{};
+    T cs[4]{};
+    const auto one_by_one = [&] {
+        for (int j = 0; j < 3; ++j) {
+            const SinCos<T> one = sincos(h[j]);
+            sn[j] = one.sin;
+            cs[j] = one.cos;
         }
-    }
-    PoseAcceleration<T> r{to_dual_quaternion(z), {}, {}};
-    if constexpr (Order >= 1) r.first = to_dual_quaternion(product(z, xi));
-    if constexpr (Order >= 2) {
-        r.second = to_dual_quaternion(product(z, product(xi, xi) + xi_dot));
-    }
-    return r;
+    };
+#if DUALQUAT_SIMD
+    using P = simd::Pack<T, 16, sizeof(T) / 4>;  // four lanes
+    const SinCos<P> trig = sincos_reduced(simd::load<P>(h));
+    simd::store(sn, trig.sin);
+    simd::store(cs, trig.cos);
+    if (simd::any(trig.outside)) one_by_one();
+#else
+    one_by_one();
+#endif
+    Pose<Q> z = scalar_pose(q0);
+    Pose<Q> z1{};  // z'
+    Pose<Q> z2{};  // z''
+    // Unrolled: the first factor has z' = z'' = 0, and -O2 keeps the loop otherwise.
+    simd::each<3>([&](auto jc) DUALQUAT_LAMBDA_INLINE {
+        constexpr int j = decltype(jc)::value;
+        const ScrewParameters<T>& sp = omega[j].screw;
+        const Pose<Q> line = scalar_pose(omega[j].line);
+        // cos and sin of the dual angle B~ phi = h + eps hd: c - eps hd s, s + eps hd c.
+        const T hd = k.b[j] * sp.distance / T(2);
+        const auto c = lanes(cs[j]);
+        const auto cd = lanes(-hd * sn[j]);
+        const auto s = lanes(sn[j]);
+        const auto sd = lanes(hd * cs[j]);
+        const Pose<Q> zl = product(z, line);
+        if constexpr (Order >= 1) {
+            // v = B~' phi; X = z' + v z L and X L = z' L - v z.
+            const auto va = lanes(k.d1[j] * sp.angle / T(2));
+            const auto vb = lanes(k.d1[j] * sp.distance / T(2));
+            Pose<Q> z1l{};
+            if constexpr (j > 0) z1l = product(z1, line);
+            const Pose<Q> x1 = z1 + dual_scaled(va, vb, zl);
+            const Pose<Q> x1l = z1l - dual_scaled(va, vb, z);
+            if constexpr (Order >= 2) {
+                // a = B~'' phi, z Omega^2 = -phi^2 z: X = z'' + 2 v z' L + a z L - v^2 z and
+                // X L = z'' L - 2 v z' - a z - v^2 z L.
+                const T v0 = k.d1[j] * sp.angle / T(2);
+                const T v1 = k.d1[j] * sp.distance / T(2);
+                const auto wa = lanes(T(2) * v0);
+                const auto wb = lanes(T(2) * v1);
+                const auto aa = lanes(k.d2[j] * sp.angle / T(2));
+                const auto ab = lanes(k.d2[j] * sp.distance / T(2));
+                const auto qa = lanes(v0 * v0);
+                const auto qb = lanes(T(2) * v0 * v1);
+                Pose<Q> z2l{};
+                if constexpr (j > 0) z2l = product(z2, line);
+                const Pose<Q> x2 = z2 + dual_scaled(wa, wb, z1l) + dual_scaled(aa, ab, zl) -
+                                   dual_scaled(qa, qb, z);
+                const Pose<Q> x2l = z2l - dual_scaled(wa, wb, z1) - dual_scaled(aa, ab, z) -
+                                    dual_scaled(qa, qb, zl);
+                z2 = dual_scaled(c, cd, x2) + dual_scaled(s, sd, x2l);
+            }
+            z1 = dual_scaled(c, cd, x1) + dual_scaled(s, sd, x1l);
+        }
+        z = dual_scaled(c, cd, z) + dual_scaled(s, sd, zl);
+    });
+    return {to_dual_quaternion(z), to_dual_quaternion(z1), to_dual_quaternion(z2)};
 }
 
 /// Segment i at u, derivatives in time (d/dt = (d/du) / dt).
 template <int Order, class T>
 [[nodiscard]] PoseAcceleration<T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
-    const CumulativeBasis<T> k = cumulative_cubic_basis(u);
-    const T inv_dt = T(1) / s.dt();
+    const CumulativeBasis<T> k = in_time(cumulative_cubic_basis(u), T(1) / s.dt());
     const LogStep<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
     if (s.form() == SplineForm::coupled) {
-        PoseAcceleration<T> r = cumulative_product<Order>(s.controls()[i], omega, k);
-        r.first = inv_dt * r.first;
-        r.second = (inv_dt * inv_dt) * r.second;
-        return r;
+        return cumulative_product<Order>(s.controls()[i], omega, k);
     }
     // Split: the rotation by the same product on rotations (dual parts zero), the translation
     // p = p_i + sum B~_j (p_{i+j} - p_{i+j-1}); then zeta = r + eps 1/2 p r and its derivatives.
@@ -925,10 +946,8 @@ template <int Order, class T>
         acc = acc + k.d2[j] * dp;
     }
     const Quaternion<T>& r = rot.pose.real;
-    const Quaternion<T> r1 = inv_dt * rot.first.real;
-    const Quaternion<T> r2 = (inv_dt * inv_dt) * rot.second.real;
-    vel = inv_dt * vel;
-    acc = (inv_dt * inv_dt) * acc;
+    const Quaternion<T>& r1 = rot.first.real;
+    const Quaternion<T>& r2 = rot.second.real;
     const Quaternion<T> P = pure(pos);
     const Quaternion<T> V = pure(vel);
     return {{r, T(0.5) * (P * r)},
@@ -1092,13 +1111,9 @@ template <int Order, class T>
     }
     const std::size_t i = find_segment(times, t);
     const T h = times[i + 1] - times[i];
-    const T inv_h = T(1) / h;
-    PoseAcceleration<T> r =
-        cumulative_product<Order>(s.poses()[i], s.segment_logs().data() + 3 * i,
-                                  cumulative_bernstein_basis((t - times[i]) / h));
-    r.first = inv_h * r.first;
-    r.second = (inv_h * inv_h) * r.second;
-    return r;
+    return cumulative_product<Order>(
+        s.poses()[i], s.segment_logs().data() + 3 * i,
+        in_time(cumulative_bernstein_basis((t - times[i]) / h), T(1) / h));
 }
 
 }  // namespace DUALQUAT_ABI
