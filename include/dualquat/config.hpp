@@ -105,7 +105,10 @@
 /// instead of the linker merging them into one, which could run AVX2 code from a file compiled
 /// for SSE2, or one calling convention's helper from the other's caller. The types
 /// (`DualQuaternion<T>` and the rest) are outside it and keep one name in every configuration,
-/// so your own functions taking them link across such files.
+/// so your own functions taking them link across such files; their few member functions are
+/// always inlined. The classes whose members compute (trajectory.hpp's Track, CubicBSpline and
+/// InterpolatingSpline) are inside it: each configuration has its own, and passing one between
+/// files built with different flags fails to link instead of running the other's code.
 #define DUALQUAT_ABI \
     DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, DUALQUAT_ABI_MATH)
 

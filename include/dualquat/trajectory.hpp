@@ -333,6 +333,8 @@ struct TrackOptions {
     T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
 };
 
+inline namespace DUALQUAT_ABI {
+
 /// @brief Keyframes: strictly increasing times (any spacing) and unit poses, validated once
 /// (docs/math.md §10.3).
 ///
@@ -340,6 +342,8 @@ struct TrackOptions {
 /// which element is wrong; a Track therefore always holds valid data and sampling has no
 /// precondition. The poses are stored with their signs aligned (r_i . r_{i+1} >= 0), so the
 /// sampled dual quaternions are continuous across keys (the transforms are those given).
+/// (In the per-configuration namespace, config.hpp: its members compute, so a build with other
+/// flags has its own Track type rather than sharing one copy of the code.)
 template <class T>
 class Track {
 public:
@@ -431,6 +435,8 @@ private:
     std::vector<detail::SegmentRates<T>> rates_;
     std::vector<T> inv_dt_;
 };
+
+}  // namespace DUALQUAT_ABI
 
 namespace detail {
 inline namespace DUALQUAT_ABI {
@@ -698,6 +704,8 @@ void sample_velocity(const Track<T>& track, const T* times, PoseVelocity<T>* out
 ///   S^3 (Basalt's and Sophus' R^3 x SO(3)): left-invariant only (it depends on the body origin).
 enum class SplineForm { coupled, split };
 
+inline namespace DUALQUAT_ABI {
+
 /// @brief A uniform C^2 cumulative cubic B-spline through (near) control poses Q_0..Q_{n-1},
 /// docs/math.md §10.4. Segment i (i = 0..n-4) spans the times [t0 + i dt, t0 + (i+1) dt]:
 /// @f[ \zeta(u) = Q_i\prod_{j=1}^{3}\exp\big(\tilde B_j(u)\,\Omega_{i+j}\big),\qquad \Omega_k = \log(Q_{k-1}^*Q_k) @f]
@@ -706,6 +714,8 @@ enum class SplineForm { coupled, split };
 /// "A general construction scheme for unit quaternion curves with simple high order
 /// derivatives", SIGGRAPH 1995). It approximates the control poses (it does not pass through
 /// them). Made by try_make() only, which validates the data in every build.
+/// (In the per-configuration namespace, config.hpp: its members compute, so a build with other
+/// flags has its own CubicBSpline type rather than sharing one copy of the code.)
 template <class T>
 class CubicBSpline {
 public:
@@ -796,6 +806,8 @@ private:
     std::vector<detail::LogStep<T>> steps_;
     std::vector<Vector3<T>> translations_;
 };
+
+}  // namespace DUALQUAT_ABI
 
 namespace detail {
 inline namespace DUALQUAT_ABI {
@@ -1027,6 +1039,8 @@ template <class T>
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
 
+inline namespace DUALQUAT_ABI {
+
 /// @brief A C^1 spline through every key (t_i, zeta_i), any spacing: on each interval the
 /// cumulative cubic Hermite curve of Kim, Kim & Shin (1995) on dual quaternions, with body
 /// velocities at the keys from the neighbours (docs/math.md §10.5):
@@ -1036,6 +1050,8 @@ template <class T>
 /// key, its body velocity at key i is 2 xi_i from both sides (C^1; not C^2), it is bi-invariant,
 /// and keys on one screw at a uniform rate give ScLERP exactly. Outside the keys' times the end
 /// intervals' curves continue. Made by try_make() only.
+/// (In the per-configuration namespace, config.hpp: its members compute, so a build with other
+/// flags has its own InterpolatingSpline type rather than sharing one copy of the code.)
 template <class T>
 class InterpolatingSpline {
 public:
@@ -1099,6 +1115,8 @@ private:
     Track<T> keys_;
     std::vector<detail::LogStep<T>> omega_;
 };
+
+}  // namespace DUALQUAT_ABI
 
 namespace detail {
 inline namespace DUALQUAT_ABI {

@@ -5,7 +5,12 @@ the calls from the baseline files' functions (abi_test::plain_*, abi_test::defau
 through every function of the program, transitively (not into the shared libraries), and fails
 on any AVX instruction (a v-prefixed mnemonic) met on the way. Without the per-configuration
 names the linker keeps one copy of a library function, possibly the -mavx2 file's, and the
-baseline code calls it."""
+baseline code calls it.
+
+The standard library's own inline templates (std::vector<double>'s members, std::upper_bound)
+are not followed: every program that compiles them in files with different instruction sets
+shares one copy of each, whatever library it uses, and no header can give them other names.
+They are counted and listed apart (a note, not a failure)."""
 import re
 import subprocess
 import sys
@@ -23,8 +28,26 @@ for line in out.splitlines():
     elif func is not None and "\t" in line:
         funcs[func].append(line.split("\t", 1)[1].strip())
 
+def qualified_name(f):
+    """The function's own name in a demangled signature: before its parameter list, after its
+    return type (angle brackets and parentheses of template arguments skipped)."""
+    depth = 0
+    start = 0
+    for i, ch in enumerate(f):
+        if ch in "<(" and not (ch == "(" and depth == 0):
+            depth += 1
+        elif ch in ">)" and depth > 0:
+            depth -= 1
+        elif ch == " " and depth == 0:
+            start = i + 1
+        elif ch == "(" and depth == 0:
+            return f[start:i]
+    return f[start:]
+
+
 roots = [f for f in funcs if re.match(r"abi_test::(plain|default)_", f)]
 seen = set()
+std_seen = set()
 stack = list(roots)
 bad = []
 while stack:
@@ -32,6 +55,9 @@ while stack:
     if f in seen or f not in funcs:
         continue
     seen.add(f)
+    if qualified_name(f).startswith(("std::", "__gnu_cxx::")):
+        std_seen.add(f)
+        continue
     for ins in funcs[f]:
         parts = ins.split()
         mnemonic = parts[0] if parts else ""
@@ -41,7 +67,8 @@ while stack:
         if m and "@plt" not in m.group(1):
             target = re.sub(r"\+0x[0-9a-f]+$", "", m.group(1))
             stack.append(target)
-print(f"{len(roots)} baseline entry points, {len(seen)} functions reachable from them")
+print(f"{len(roots)} baseline entry points, {len(seen)} functions reachable from them "
+      f"({len(std_seen)} of the standard library, not followed)")
 if len(roots) < 5:
     print("FAILED: the baseline entry points are missing")
     sys.exit(1)

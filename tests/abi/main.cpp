@@ -6,7 +6,7 @@
 // are closed forms: normalize(2 z) = z; DLB at t = 1/2 of two rotations about one axis is the
 // half-angle rotation (the normalized sum of two unit quaternions), with the translation of the
 // normalized sum of the dual parts; ScLERP of rotations about z by 0 and theta is the rotation
-// by t theta.
+// by t theta; a two-key ScLERP Track is that ScLERP.
 #include <cmath>
 #include <cstdio>
 
@@ -56,6 +56,8 @@ int main() {
     check("normalize, default file", distance(abi_test::default_normalize(z2), zt) < tol);
     check("dlb, DUALQUAT_NO_SIMD file", distance(abi_test::plain_dlb(a, b, 0.5), half) < tol);
     check("dlb, default file", distance(abi_test::default_dlb(a, b, 0.5), half) < tol);
+    check("track, DUALQUAT_NO_SIMD file", distance(abi_test::plain_track(a, b, 0.5), half) < tol);
+    check("track, default file", distance(abi_test::default_track(a, b, 0.5), half) < tol);
 
     const DQf af = DQf::identity();
     const DQf bf = {{std::cos(0.55f), 0, 0, std::sin(0.55f)}, {0, 0, 0, 0}};
@@ -65,6 +67,7 @@ int main() {
     if (abi_test::avx2_available()) {
         check("normalize, avx2 file", distance(abi_test::avx2_normalize(z2), zt) < tol);
         check("dlb, avx2 file", distance(abi_test::avx2_dlb(a, b, 0.5), half) < tol);
+        check("track, avx2 file", distance(abi_test::avx2_track(a, b, 0.5), half) < tol);
         check("batch sclerp, avx2 file",
               distance(abi_test::avx2_batch_sclerp(af, bf, 0.3f), want) < 1e-6);
     } else {

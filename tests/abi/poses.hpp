@@ -13,13 +13,18 @@ using DQf = dualquat::DualQuaternionf;
 // Users' own functions take the library's types: they link across every configuration.
 DQ plain_normalize(const DQ& z);  // -DDUALQUAT_NO_SIMD
 DQ plain_dlb(const DQ& a, const DQ& b, double t);
+// A ScLERP Track of keys a, b at times 0 and 1 sampled at t: a class whose members compute, made
+// and sampled in each file's configuration.
+DQ plain_track(const DQ& a, const DQ& b, double t);
 DQ default_normalize(const DQ& z);  // the default flags
 DQ default_dlb(const DQ& a, const DQ& b, double t);
 DQf default_batch_sclerp(const DQf& a, const DQf& b, float t);
+DQ default_track(const DQ& a, const DQ& b, double t);
 bool avx2_available();           // the avx2 file's functions run only where it is true
 DQ avx2_normalize(const DQ& z);  // -mavx2 -mfma
 DQ avx2_dlb(const DQ& a, const DQ& b, double t);
 DQf avx2_batch_sclerp(const DQf& a, const DQf& b, float t);
+DQ avx2_track(const DQ& a, const DQ& b, double t);
 
 }  // namespace abi_test
 

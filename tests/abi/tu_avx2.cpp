@@ -1,5 +1,6 @@
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
+#include <dualquat/trajectory.hpp>
 
 #include "poses.hpp"
 
@@ -13,5 +14,10 @@ DQf avx2_batch_sclerp(const DQf& a, const DQf& b, float t) {
     DQf out[13];
     dualquat::batch::sclerp(as, bs, t, out, 13);
     return out[12];
+}
+DQ avx2_track(const DQ& a, const DQ& b, double t) {
+    dualquat::TrackOptions<double> o;
+    o.interpolator = dualquat::Interpolator::sclerp;
+    return dualquat::sample(dualquat::Track<double>::try_make({0.0, 1.0}, {a, b}, o).value(), t);
 }
 }  // namespace abi_test

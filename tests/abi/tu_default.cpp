@@ -1,5 +1,6 @@
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
+#include <dualquat/trajectory.hpp>
 
 #include "poses.hpp"
 
@@ -10,5 +11,10 @@ DQf default_batch_sclerp(const DQf& a, const DQf& b, float t) {
     DQf as[5] = {a, a, a, a, a}, bs[5] = {b, b, b, b, b}, out[5];
     dualquat::batch::sclerp(as, bs, t, out, 5);
     return out[4];
+}
+DQ default_track(const DQ& a, const DQ& b, double t) {
+    dualquat::TrackOptions<double> o;
+    o.interpolator = dualquat::Interpolator::sclerp;
+    return dualquat::sample(dualquat::Track<double>::try_make({0.0, 1.0}, {a, b}, o).value(), t);
 }
 }  // namespace abi_test
