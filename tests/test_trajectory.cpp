@@ -475,7 +475,9 @@ TEST_SUITE("trajectory") {
         const std::size_t n = 200;
         const std::vector<DQ<T>> keys = random_keys<T>(rng, n);
         const std::vector<T> times = random_times<T>(rng, n);
-        for (auto [kind, ends] : every_interpolator_and_end()) {
+        for (const auto& kind_and_ends : every_interpolator_and_end()) {
+            const dq::Interpolator kind = kind_and_ends.first;  // no structured binding: clang 14
+            const dq::TrackEnds ends = kind_and_ends.second;    // captures none in CAPTURE's lambda
             CAPTURE(int(kind));
             CAPTURE(int(ends));
             dq::TrackOptions<T> o;

@@ -107,7 +107,7 @@
 /// (`DualQuaternion<T>` and the rest) are outside it and keep one name in every configuration,
 /// so your own functions taking them link across such files; their few member functions are
 /// always inlined. The classes whose members compute (trajectory.hpp's Track, CubicBSpline and
-/// InterpolatingSpline) are inside it: each configuration has its own, and passing one between
+/// InterpolatingSpline, and TrackOptions, whose default values make a constructor) are inside it: each configuration has its own, and passing one between
 /// files built with different flags fails to link instead of running the other's code.
 #define DUALQUAT_ABI \
     DUALQUAT_CAT5(abi, DUALQUAT_ABI_REGS, DUALQUAT_ABI_ISA, DUALQUAT_ABI_ASSERT, DUALQUAT_ABI_MATH)

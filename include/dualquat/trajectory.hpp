@@ -325,13 +325,18 @@ enum class Interpolator { seplerp, dlb, sclerp, kenlerp };
 ///   there, docs/math.md 5.2: prefer another interpolator to extrapolate).
 enum class TrackEnds { clamp, loop, extrapolate };
 
-/// How a Track samples between and beyond its keys.
+inline namespace DUALQUAT_ABI {
+
+/// How a Track samples between and beyond its keys. (With Track in the per-configuration
+/// namespace: its default member values make an inline constructor, config.hpp.)
 template <class T>
 struct TrackOptions {
     Interpolator interpolator = Interpolator::seplerp;  ///< between keys
     TrackEnds ends = TrackEnds::clamp;                  ///< before the first, after the last
     T beta = T(1);  ///< KenLERP's blend (0: SEP, 1: ScLERP); unused by the others
 };
+
+}  // namespace DUALQUAT_ABI
 
 inline namespace DUALQUAT_ABI {
 
