@@ -1007,7 +1007,8 @@ template <class T>
     return detail::bspline_segment<0>(spline, i, u).pose;
 }
 
-/// @brief The pose and its time derivative (O(k) recurrence; body_twist() for velocities).
+/// @brief The pose and its time derivative (five dual-quaternion products, docs/math.md §10.4;
+/// body_twist() for velocities).
 template <class T>
 [[nodiscard]] PoseVelocity<T> sample_velocity(const CubicBSpline<T>& spline, scalar_t<T> t) {
     const auto [i, u] = detail::bspline_locate(spline, T(t));
