@@ -503,10 +503,19 @@ TEST_SUITE("trajectory") {
                 for (std::size_t k = 0; k < qs->size(); ++k) {
                     CAPTURE(k);
                     const T t = (*qs)[k];
-                    CHECK(out[k] == approx_dq(dq::sample(tr, t), batch_tol<T>()));
-                    CHECK(outv[k].pose == approx_dq(out[k], T(0)));
+                    // Extrapolated u grows with the distance beyond the end key, and so do the
+                    // last bits where the two round differently (batch_tol).
+                    const T beyond =
+                        ends != dq::TrackEnds::extrapolate
+                            ? T(0)
+                            : std::max({T(0), (times[0] - t) / (times[1] - times[0]),
+                                        (t - times[n - 1]) / (times[n - 1] - times[n - 2])});
+                    const T tol = batch_tol<T>() * (T(1) + beyond);
+                    CHECK(out[k] == approx_dq(dq::sample(tr, t), tol));
+                    // DLB's velocity takes its pose from the scalar function
+                    CHECK(outv[k].pose == approx_dq(out[k], tol));
                     CHECK(outv[k].derivative ==
-                          approx_dq(dq::sample_velocity(tr, t).derivative, batch_tol<T>()));
+                          approx_dq(dq::sample_velocity(tr, t).derivative, tol));
                 }
             }
         }
