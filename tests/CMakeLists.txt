@@ -81,6 +81,17 @@ doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LA
 # Built as part of `all`, so a non-self-contained header breaks the build (not a test).
 # GLM adapter headers (glm.hpp, anything with "glm" in its path) get dualquat::glm,
 # all others only dualquat::dualquat (core headers must not need GLM).
+# Writes a generated source only when its content changes (file(CONFIGURE) needs 3.18), so
+# that a reconfigure does not rebuild it.
+function(_dq_write_if_changed path content)
+  set(_old "")
+  if(EXISTS "${path}")
+    file(READ "${path}" _old)
+  endif()
+  if(NOT _old STREQUAL content)
+    file(WRITE "${path}" "${content}")
+  endif()
+endfunction()
 file(GLOB_RECURSE _dq_headers CONFIGURE_DEPENDS
      RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/*.hpp")
 list(SORT _dq_headers)
@@ -89,14 +100,7 @@ set(_dq_hdr_glm_srcs)
 foreach(_h IN LISTS _dq_headers)
   string(MAKE_C_IDENTIFIER "${_h}" _id)
   set(_src "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
-  set(_content "#include <${_h}>\n")
-  set(_old "")
-  if(EXISTS "${_src}")
-    file(READ "${_src}" _old)
-  endif()
-  if(NOT _old STREQUAL _content)  # rewrite only on change (file(CONFIGURE) needs 3.18)
-    file(WRITE "${_src}" "${_content}")
-  endif()
+  _dq_write_if_changed("${_src}" "#include <${_h}>\n")
   if(_h MATCHES "glm")
     list(APPEND _dq_hdr_glm_srcs "${_src}")
   else()
@@ -140,13 +144,7 @@ if(NOT MSVC)
       string(APPEND _content "#include <${_h}>\n")
     endforeach()
     set(_src "${CMAKE_CURRENT_BINARY_DIR}/header_check/all_${_order}.cpp")
-    set(_old "")
-    if(EXISTS "${_src}")
-      file(READ "${_src}" _old)
-    endif()
-    if(NOT _old STREQUAL _content)
-      file(WRITE "${_src}" "${_content}")
-    endif()
+    _dq_write_if_changed("${_src}" "${_content}")
     add_test(NAME header.all_public_headers_${_order}
       COMMAND "${CMAKE_CXX_COMPILER}" -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wshadow
               -Wconversion -Wsign-conversion -Wold-style-cast -Wdouble-promotion -Werror

@@ -801,10 +801,13 @@ TEST_SUITE("trajectory") {
         DQ<T> want = s.controls()[i];
         real beyond = 0;
         for (std::size_t j = 0; j < 3; ++j) {
-            const dq::ScrewParameters<T>& p = s.steps()[i + j].screw;
-            beyond = std::max(beyond, real(std::fabs(b[j] * p.angle / T(2))));
-            want = want * dq::from_screw(dq::ScrewParameters<T>{b[j] * p.angle, b[j] * p.distance,
-                                                                p.direction, p.moment});
+            // The step's screw: theta = 2 phi, d = 2 phi_d, L = (l, m).
+            const auto& st = s.steps()[i + j];
+            const T angle = T(2) * st.phi.real;
+            beyond = std::max(beyond, real(std::fabs(b[j] * angle / T(2))));
+            want = want * dq::from_screw(dq::ScrewParameters<T>{
+                              b[j] * angle, b[j] * T(2) * st.phi.dual,
+                              dq::vector_part(st.line.real), dq::vector_part(st.line.dual)});
         }
         CHECK(beyond > (sizeof(T) == sizeof(float) ? 800 : 1e5));  // the case is the one named
         const DQ<T> got = dq::sample(s, T(i) + u);                 // segment i at parameter u
@@ -1026,9 +1029,10 @@ TEST_SUITE("trajectory") {
         const std::vector<DQ<T>> c_exact = {DQ<T>::identity(), q1_exact, q2, q3, DQ<T>::identity()};
         const dq::CubicBSpline<T> s = make_spline(T(0), T(1), c, dq::SplineForm::coupled);
         const dq::CubicBSpline<T> e = make_spline(T(0), T(1), c_exact, dq::SplineForm::coupled);
-        // The branch under test: the step's moment overflowed, it is the translation 2 u.
-        REQUIRE(s.steps()[0].screw.angle == T(0));
-        REQUIRE(e.steps()[0].screw.angle == T(0));
+        // The branch under test: the step's moment overflowed, it is the translation 2 u
+        // (angle 0).
+        REQUIRE(s.steps()[0].phi.real == T(0));
+        REQUIRE(e.steps()[0].phi.real == T(0));
         for (T t : {T(0.2), T(0.9), T(1.4)}) {
             CAPTURE(t);
             const dq::PoseAcceleration<T> a = dq::sample_acceleration(s, t);

@@ -31,7 +31,6 @@
 #include <dualquat/interpolation.hpp>
 #include <dualquat/power.hpp>
 #include <dualquat/quaternion.hpp>
-#include <dualquat/screw.hpp>
 #include <dualquat/vector3.hpp>
 
 namespace dualquat {
@@ -183,9 +182,9 @@ template <class T>
 /// far below rounding.
 template <class T>
 struct LogStep {
-    DualQuaternion<T> log;     ///< Omega
-    ScrewParameters<T> screw;  ///< (theta, d, l, m)
-    DualQuaternion<T> line;    ///< L
+    DualQuaternion<T> log;   ///< Omega
+    DualNumber<T> phi;       ///< (theta + eps d) / 2
+    DualQuaternion<T> line;  ///< L
 };
 
 template <class T>
@@ -193,13 +192,15 @@ template <class T>
     const Vector3<T> w = vector_part(log_dq.real);
     const Vector3<T> u = vector_part(log_dq.dual);
     const Vector3<T> zero{T(0), T(0), T(0)};
-    const auto step = [&log_dq](const ScrewParameters<T>& sp) {
-        return LogStep<T>{log_dq, sp, {pure(sp.direction), pure(sp.moment)}};
+    // phi = (|omega|, u . l) = (theta / 2, d / 2), L = (l, m).
+    const auto step = [&log_dq](T half_angle, T half_distance, const Vector3<T>& l,
+                                const Vector3<T>& m) {
+        return LogStep<T>{log_dq, {half_angle, half_distance}, {pure(l), pure(m)}};
     };
     const auto translation_step = [&]() {
-        if (u == zero) return step({T(0), T(0), {T(0), T(0), T(1)}, zero});
+        if (u == zero) return step(T(0), T(0), {T(0), T(0), T(1)}, zero);
         const Direction<T> dir = unit_direction(u);
-        return step({T(0), T(2) * dir.length, dir.unit, zero});
+        return step(T(0), dir.length, dir.unit, zero);
     };
     if (w == zero) return translation_step();
     const Direction<T> dir = unit_direction(w);
@@ -209,7 +210,7 @@ template <class T>
           ::dualquat::detail::math::isfinite(m.z))) {
         return translation_step();
     }
-    return step({T(2) * dir.length, T(2) * ul, dir.unit, m});
+    return step(dir.length, ul, dir.unit, m);
 }
 
 /// dzeta/dt of ScLERP at its value z: z log X.
@@ -518,20 +519,26 @@ template <class T>
     return {i, (t - times[i]) * inv_dt, inv_dt, false};
 }
 
+/// The interpolator's operation of batch.hpp: its kernel in lanes, and its scalar function
+/// (`scalar`, what track_value calls).
+template <Interpolator K, class T>
+[[nodiscard]] auto batch_op(const Track<T>& track) {
+    if constexpr (K == Interpolator::seplerp) {
+        return SeplerpOp{};
+    } else if constexpr (K == Interpolator::dlb) {
+        return DlbOp{};
+    } else if constexpr (K == Interpolator::sclerp) {
+        return SclerpOp{};
+    } else {
+        return KenlerpOp<T>{{{{}, track.options().beta}}};
+    }
+}
+
 template <Interpolator K, class T>
 [[nodiscard]] DualQuaternion<T> track_value(const Track<T>& track, const TrackSpot<T>& s) {
     const DualQuaternion<T>& a = track.poses()[s.i];
     if (s.hold) return a;
-    const DualQuaternion<T>& b = track.poses()[s.i + 1];
-    if constexpr (K == Interpolator::seplerp) {
-        return seplerp(a, b, s.u);
-    } else if constexpr (K == Interpolator::dlb) {
-        return dlb(a, b, s.u);
-    } else if constexpr (K == Interpolator::sclerp) {
-        return sclerp(a, b, s.u);
-    } else {
-        return kenlerp(a, b, s.u, track.options().beta);
-    }
+    return batch_op<K>(track).scalar(a, track.poses()[s.i + 1], s.u);
 }
 
 /// d zeta / dt of segment s at its value z (zero where a clamped end holds): the derivative in u
@@ -564,20 +571,6 @@ template <Interpolator K, class T>
         // The value by the interpolator itself, the derivative from the interval's rates.
         const DualQuaternion<T> z = track_value<K>(track, s);
         return {z, track_derivative<K>(track, s, z)};
-    }
-}
-
-/// The batch kernel of an interpolator (batch.hpp).
-template <Interpolator K, class T>
-[[nodiscard]] auto batch_op(const Track<T>& track) {
-    if constexpr (K == Interpolator::seplerp) {
-        return SeplerpOp{};
-    } else if constexpr (K == Interpolator::dlb) {
-        return DlbOp{};
-    } else if constexpr (K == Interpolator::sclerp) {
-        return SclerpOp{};
-    } else {
-        return KenlerpOp<T>{{{{}, track.options().beta}}};
     }
 }
 
@@ -779,7 +772,7 @@ public:
     /// Number of segments, n - 3; the spline's times are [t0, t0 + segments() dt].
     [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
     /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only),
-    /// with their screws.
+    /// each also as its dual angle and line (Omega = phi L).
     [[nodiscard]] const std::vector<detail::LogStep<T>>& steps() const noexcept { return steps_; }
     /// The control translations (split form; empty for coupled).
     [[nodiscard]] const std::vector<Vector3<T>>& translations() const noexcept {
@@ -845,10 +838,10 @@ template <class T>
     return k;
 }
 
-/// (a + eps b) x for a dual number (two shape scalars) and a pose in a shape.
+/// times_dual_number() for a pose in a shape, with the dual number as two shape scalars.
 template <class S, class Q>
-[[nodiscard]] DUALQUAT_INLINE Pose<Q> dual_scaled(const S& a, const S& b,
-                                                  const Pose<Q>& x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE Pose<Q> times_dual_number(const Pose<Q>& x, const S& a,
+                                                        const S& b) noexcept {
     return {a * x.r, a * x.d + b * x.r};
 }
 
@@ -871,8 +864,8 @@ template <int Order, class T>
                                                      const CumulativeBasis<T>& k) {
     using Q = ScalarShape<T>;
     const auto lanes = [](T x) { return from_lanes<Q>(x); };
-    T h[4] = {k.b[0] * omega[0].screw.angle / T(2), k.b[1] * omega[1].screw.angle / T(2),
-              k.b[2] * omega[2].screw.angle / T(2), T(0)};
+    T h[4] = {k.b[0] * omega[0].phi.real, k.b[1] * omega[1].phi.real, k.b[2] * omega[2].phi.real,
+              T(0)};
     T sn[4]{};
     T cs[4]{};
     const auto one_by_one = [&] {
@@ -897,10 +890,10 @@ template <int Order, class T>
     // Unrolled: the first factor has z' = z'' = 0, and -O2 keeps the loop otherwise.
     simd::each<3>([&](auto jc) DUALQUAT_LAMBDA_INLINE {
         constexpr int j = decltype(jc)::value;
-        const ScrewParameters<T>& sp = omega[j].screw;
+        const DualNumber<T>& phi = omega[j].phi;
         const Pose<Q> line = scalar_pose(omega[j].line);
         // cos and sin of the dual angle B~ phi = h + eps hd: c - eps hd s, s + eps hd c.
-        const T hd = k.b[j] * sp.distance / T(2);
+        const T hd = k.b[j] * phi.dual;
         const auto c = lanes(cs[j]);
         const auto cd = lanes(-hd * sn[j]);
         const auto s = lanes(sn[j]);
@@ -908,34 +901,34 @@ template <int Order, class T>
         const Pose<Q> zl = product(z, line);
         if constexpr (Order >= 1) {
             // v = B~' phi; X = z' + v z L and X L = z' L - v z.
-            const auto va = lanes(k.d1[j] * sp.angle / T(2));
-            const auto vb = lanes(k.d1[j] * sp.distance / T(2));
+            const auto va = lanes(k.d1[j] * phi.real);
+            const auto vb = lanes(k.d1[j] * phi.dual);
             Pose<Q> z1l{};
             if constexpr (j > 0) z1l = product(z1, line);
-            const Pose<Q> x1 = z1 + dual_scaled(va, vb, zl);
-            const Pose<Q> x1l = z1l - dual_scaled(va, vb, z);
+            const Pose<Q> x1 = z1 + times_dual_number(zl, va, vb);
+            const Pose<Q> x1l = z1l - times_dual_number(z, va, vb);
             if constexpr (Order >= 2) {
                 // a = B~'' phi, z Omega^2 = -phi^2 z: X = z'' + 2 v z' L + a z L - v^2 z and
                 // X L = z'' L - 2 v z' - a z - v^2 z L.
-                const T v0 = k.d1[j] * sp.angle / T(2);
-                const T v1 = k.d1[j] * sp.distance / T(2);
+                const T v0 = k.d1[j] * phi.real;
+                const T v1 = k.d1[j] * phi.dual;
                 const auto wa = lanes(T(2) * v0);
                 const auto wb = lanes(T(2) * v1);
-                const auto aa = lanes(k.d2[j] * sp.angle / T(2));
-                const auto ab = lanes(k.d2[j] * sp.distance / T(2));
+                const auto aa = lanes(k.d2[j] * phi.real);
+                const auto ab = lanes(k.d2[j] * phi.dual);
                 const auto qa = lanes(v0 * v0);
                 const auto qb = lanes(T(2) * v0 * v1);
                 Pose<Q> z2l{};
                 if constexpr (j > 0) z2l = product(z2, line);
-                const Pose<Q> x2 = z2 + dual_scaled(wa, wb, z1l) + dual_scaled(aa, ab, zl) -
-                                   dual_scaled(qa, qb, z);
-                const Pose<Q> x2l = z2l - dual_scaled(wa, wb, z1) - dual_scaled(aa, ab, z) -
-                                    dual_scaled(qa, qb, zl);
-                z2 = dual_scaled(c, cd, x2) + dual_scaled(s, sd, x2l);
+                const Pose<Q> x2 = z2 + times_dual_number(z1l, wa, wb) +
+                                   times_dual_number(zl, aa, ab) - times_dual_number(z, qa, qb);
+                const Pose<Q> x2l = z2l - times_dual_number(z1, wa, wb) -
+                                    times_dual_number(z, aa, ab) - times_dual_number(zl, qa, qb);
+                z2 = times_dual_number(x2, c, cd) + times_dual_number(x2l, s, sd);
             }
-            z1 = dual_scaled(c, cd, x1) + dual_scaled(s, sd, x1l);
+            z1 = times_dual_number(x1, c, cd) + times_dual_number(x1l, s, sd);
         }
-        z = dual_scaled(c, cd, z) + dual_scaled(s, sd, zl);
+        z = times_dual_number(z, c, cd) + times_dual_number(zl, s, sd);
     });
     return {to_dual_quaternion(z), to_dual_quaternion(z1), to_dual_quaternion(z2)};
 }
