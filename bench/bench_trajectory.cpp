@@ -180,7 +180,7 @@ const dqbench::Registrar rows{[] {
     dqbench::add(
         Row{"bspline_velocity", "dualquat"}
             .versus("bspline_velocity/textbook", 0.5)
-            .describe("cumulative B-spline, value + velocity (five products: math.md 10.4)")
+            .describe("cumulative B-spline, value + velocity (corner sums: math.md 10.4)")
             .in_section(kSection),
         BM_bspline_velocity<float>, BM_bspline_velocity<double>);
     dqbench::add(Row{"bspline_velocity_vs_sclerp", "dualquat"}

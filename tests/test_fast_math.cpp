@@ -1,6 +1,7 @@
 // The polynomial atan2 and sincos of detail/fast_math.hpp against long-double <cmath> (glibc's
 // sinl/cosl/atan2l: 64-bit significands, correctly reduced), in ulps of the result.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <dualquat/detail/fast_math.hpp>
+#include <dualquat/detail/simd.hpp>
 
 #include "support/test_support.hpp"
 
@@ -140,3 +142,31 @@ TEST_SUITE("fast math") {
     }
 
 }  // TEST_SUITE
+
+#if DUALQUAT_SIMD
+TEST_SUITE("simd") {
+    // The splines' corner coefficients spread three factors over four lanes with pick
+    // (trajectory.hpp); four floats are one register, four doubles two.
+    TEST_CASE_TEMPLATE("pick takes lane I of a then b, in one register or two", T, float,
+                       double) {
+        using P = dq::detail::simd::Pack<T, 16, sizeof(T) / 4>;
+        const T a_lanes[4] = {T(10), T(11), T(12), T(13)};
+        const T b_lanes[4] = {T(20), T(21), T(22), T(23)};
+        const P a = dq::detail::simd::load<P>(a_lanes);
+        const P b = dq::detail::simd::load<P>(b_lanes);
+        const auto lanes = [](const P& p) {
+            T out[4]{};
+            dq::detail::simd::store(out, p);
+            return std::array<T, 4>{out[0], out[1], out[2], out[3]};
+        };
+        CHECK(lanes(dq::detail::simd::pick<0, 4, 0, 4>(a, b)) ==
+              std::array<T, 4>{T(10), T(20), T(10), T(20)});
+        CHECK(lanes(dq::detail::simd::pick<1, 1, 5, 5>(a, b)) ==
+              std::array<T, 4>{T(11), T(11), T(21), T(21)});
+        CHECK(lanes(dq::detail::simd::pick<2, 2, 6, 6>(a, b)) ==
+              std::array<T, 4>{T(12), T(12), T(22), T(22)});
+        CHECK(lanes(dq::detail::simd::pick<7, 3, 6, 1>(a, b)) ==
+              std::array<T, 4>{T(23), T(13), T(22), T(11)});
+    }
+}
+#endif

@@ -174,8 +174,8 @@ template <class T>
 /// theta = 2 |omega|, l = omega / |omega|, d = 2 u . l, m = u_perp / |omega|; omega = 0 is the
 /// translation by 2 u (theta = 0, l = u / |u|, m = 0). L is a unit line (|l| = 1, l . m = 0,
 /// so L^2 = -1), which makes exp(lambda Omega) = cos(lambda phi) + sin(lambda phi) L (K(13):
-/// the power scales the dual angle and keeps the line), and the spline's products by it
-/// combinations of one product with L (cumulative_product).
+/// the power scales the dual angle and keeps the line), and a spline segment a sum over the
+/// products of its lines (segment_corners, cumulative_product).
 /// Where m is not representable (|omega| below |u_perp| / max: a rotation below 1e-32 rad in
 /// float, 1e-300 in double, with a translation) the step is taken as its translation 2 u: the
 /// rotation it leaves out moves no output by more than |omega| |t| (about 1e-26 absolute),
@@ -211,6 +211,31 @@ template <class T>
         return translation_step();
     }
     return step(dir.length, ul, dir.unit, m);
+}
+
+/// What a spline segment Q A_1 A_2 A_3 (A_j = exp(lambda_j phi_j L_j)) needs per sample: the
+/// eight corner poses C_S = Q prod_{j in S} L_j (product in the order of j) for the subsets S of
+/// its three steps, index s = sum_{j in S} 2^j (seven products, once per segment), and the dual
+/// angles phi_j = (theta_j + eps d_j) / 2 as four lanes (the fourth zero).
+template <class T>
+struct SegmentCorners {
+    DualQuaternion<T> p[8];
+    T half_angle[4];     ///< theta_j / 2
+    T half_distance[4];  ///< d_j / 2
+};
+
+template <class T>
+[[nodiscard]] SegmentCorners<T> segment_corners(const DualQuaternion<T>& q,
+                                                const LogStep<T>* omega) noexcept {
+    SegmentCorners<T> c{};
+    c.p[0] = q;
+    for (std::size_t j = 0; j < 3; ++j) {
+        const std::size_t bit = std::size_t(1) << j;
+        for (std::size_t s = 0; s < bit; ++s) c.p[s | bit] = c.p[s] * omega[j].line;
+        c.half_angle[j] = omega[j].phi.real;
+        c.half_distance[j] = omega[j].phi.dual;
+    }
+    return c;
 }
 
 /// dzeta/dt of ScLERP at its value z: z log X.
@@ -763,6 +788,8 @@ public:
     [[nodiscard]] T t0() const noexcept { return t0_; }
     /// The knot spacing.
     [[nodiscard]] T dt() const noexcept { return dt_; }
+    /// 1 / dt (the derivatives' time scale, one division at construction).
+    [[nodiscard]] T inverse_dt() const noexcept { return inv_dt_; }
     /// Coupled or split.
     [[nodiscard]] SplineForm form() const noexcept { return form_; }
     /// The control poses (signs aligned).
@@ -774,6 +801,11 @@ public:
     /// Omega_k = log(Q_{k-1}* Q_k) for k = 1..n-1 at [k - 1] (split: of the rotations only),
     /// each also as its dual angle and line (Omega = phi L).
     [[nodiscard]] const std::vector<detail::LogStep<T>>& steps() const noexcept { return steps_; }
+    /// Per segment i the eight corner poses Q_i prod_{j in S} L_{i+j} (docs/math.md §10.4;
+    /// split: of the rotations only): eight poses of storage per segment.
+    [[nodiscard]] const std::vector<detail::SegmentCorners<T>>& corners() const noexcept {
+        return corners_;
+    }
     /// The control translations (split form; empty for coupled).
     [[nodiscard]] const std::vector<Vector3<T>>& translations() const noexcept {
         return translations_;
@@ -781,7 +813,7 @@ public:
 
 private:
     CubicBSpline(T t0, T dt, std::vector<DualQuaternion<T>> controls, SplineForm form)
-        : t0_(t0), dt_(dt), form_(form), controls_(std::move(controls)) {
+        : t0_(t0), dt_(dt), inv_dt_(T(1) / dt), form_(form), controls_(std::move(controls)) {
         for (std::size_t k = 1; k < controls_.size(); ++k) {
             const DualQuaternion<T>& a = controls_[k - 1];
             const DualQuaternion<T>& b = controls_[k];
@@ -797,11 +829,17 @@ private:
                 translations_.push_back(translation(z));
             }
         }
+        for (std::size_t i = 0; i + 3 < controls_.size(); ++i) {
+            const DualQuaternion<T>& q = controls_[i];
+            corners_.push_back(detail::segment_corners(
+                form_ == SplineForm::coupled ? q : from_rotation(q.real), steps_.data() + i));
+        }
     }
-    T t0_, dt_;
+    T t0_, dt_, inv_dt_;
     SplineForm form_;
     std::vector<DualQuaternion<T>> controls_;
     std::vector<detail::LogStep<T>> steps_;
+    std::vector<detail::SegmentCorners<T>> corners_;
     std::vector<Vector3<T>> translations_;
 };
 
@@ -810,10 +848,11 @@ private:
 namespace detail {
 inline namespace DUALQUAT_ABI {
 
-/// The cumulative cubic basis B~_1..3 (u) and its first two derivatives in u.
+/// The cumulative cubic basis B~_1..3 (u) and its first two derivatives in u (four lanes, the
+/// fourth zero, as the sines are taken).
 template <class T>
 struct CumulativeBasis {
-    T b[3], d1[3], d2[3];
+    T b[4], d1[4], d2[4];
 };
 template <class T>
 [[nodiscard]] constexpr CumulativeBasis<T> cumulative_cubic_basis(T u) noexcept {
@@ -822,19 +861,18 @@ template <class T>
     const T v = T(1) - u;
     const T sixth = T(1) / T(6);  // a product, not three divisions
     return {{(T(5) + T(3) * u - T(3) * u2 + u3) * sixth,
-             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) * sixth, u3 * sixth},
-            {v * v / T(2), (T(1) + T(2) * u - T(2) * u2) / T(2), u2 / T(2)},
-            {u - T(1), T(1) - T(2) * u, u}};
+             (T(1) + T(3) * u + T(3) * u2 - T(2) * u3) * sixth, u3 * sixth, T(0)},
+            {v * v / T(2), (T(1) + T(2) * u - T(2) * u2) / T(2), u2 / T(2), T(0)},
+            {u - T(1), T(1) - T(2) * u, u, T(0)}};
 }
 
 /// The basis with its derivatives in time: d/dt = (d/du) / h for a segment of duration h, so the
 /// products below give time derivatives directly.
 template <class T>
 [[nodiscard]] constexpr CumulativeBasis<T> in_time(CumulativeBasis<T> k, T inv_h) noexcept {
-    for (int j = 0; j < 3; ++j) {
-        k.d1[j] = k.d1[j] * inv_h;
-        k.d2[j] = k.d2[j] * (inv_h * inv_h);
-    }
+    const T inv_h2 = inv_h * inv_h;
+    k.d1[0] *= inv_h, k.d1[1] *= inv_h, k.d1[2] *= inv_h;
+    k.d2[0] *= inv_h2, k.d2[1] *= inv_h2, k.d2[2] *= inv_h2;
     return k;
 }
 
@@ -845,106 +883,185 @@ template <class S, class Q>
     return {a * x.r, a * x.d + b * x.r};
 }
 
-/// zeta = Q_i A_1 A_2 A_3 with A_j = exp(B~_j Omega_j) = cos(B~_j phi_j) + sin(B~_j phi_j) L_j,
-/// and its derivatives up to Order (in u, or in time with in_time()), docs/math.md §10.4. Left
-/// to right, with z_j = z_{j-1} A_j, A_j' = B~_j' Omega_j A_j and Omega_j = phi_j L_j commuting
-/// with A_j:
-///   z_j'  = (z_{j-1}' + B~_j' z_{j-1} Omega_j) A_j,
-///   z_j'' = (z_{j-1}'' + 2 B~_j' z_{j-1}' Omega_j + B~_j'' z_{j-1} Omega_j
-///            + B~_j'^2 z_{j-1} Omega_j^2) A_j,
-/// and X A_j = cos X + sin (X L_j). With L_j^2 = -1 every X L_j there is a combination of
-/// z L_j, z' L_j and z'' L_j: one dual-quaternion product each per factor (five for value and
-/// velocity, where the textbook's product rule takes twelve and the body-frame recurrence of
-/// Sommer et al. eight), the rest dual numbers times poses. Runs in the scalar shape
-/// (registers, as operator*); the three sines are one pack of the library's sincos where
-/// there are SIMD registers (<cmath> for an angle beyond its reduction range).
+/// A dual number with its first Order derivatives (of a scalar or lane type V): the
+/// coefficients of the corner form below.
+template <int Order, class V>
+struct DualJet {
+    DualNumber<V> d[static_cast<std::size_t>(Order) + 1];
+};
+
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr DualNumber<V> operator+(const DualNumber<V>& a,
+                                                                const DualNumber<V>& b) noexcept {
+    return {a.real + b.real, a.dual + b.dual};
+}
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr DualNumber<V> operator-(const DualNumber<V>& a,
+                                                                const DualNumber<V>& b) noexcept {
+    return {a.real - b.real, a.dual - b.dual};
+}
+/// (a + eps b)(c + eps d) = ac + eps (ad + bc).
+template <class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr DualNumber<V> operator*(const DualNumber<V>& a,
+                                                                const DualNumber<V>& b) noexcept {
+    return {a.real * b.real, a.real * b.dual + a.dual * b.real};
+}
+
+/// Leibniz: (fg)' = f'g + fg', (fg)'' = f''g + 2f'g' + fg''.
+template <int Order, class V>
+[[nodiscard]] DUALQUAT_INLINE constexpr DualJet<Order, V> operator*(
+    const DualJet<Order, V>& f, const DualJet<Order, V>& g) noexcept {
+    DualJet<Order, V> r{};
+    r.d[0] = f.d[0] * g.d[0];
+    if constexpr (Order >= 1) r.d[1] = f.d[1] * g.d[0] + f.d[0] * g.d[1];
+    if constexpr (Order >= 2) {
+        const DualNumber<V> mixed = f.d[1] * g.d[1];
+        r.d[2] = f.d[2] * g.d[0] + (mixed + mixed) + f.d[0] * g.d[2];
+    }
+    return r;
+}
+
+/// The cosine and sine of a factor's dual angle lambda phi (lambda = B~_j(u)) with their
+/// derivatives, from sin h and cos h, h = lambda theta / 2:
+///   c = cos h - eps hd sin h,  s = sin h + eps hd cos h  (hd = lambda d / 2),
+///   c' = -v s,  s' = v c,  c'' = -w s - v^2 c,  s'' = w c - v^2 s  (v = lambda' phi,
+///   w = lambda'' phi),
+/// per lane of V (one factor per lane, or V a scalar).
+template <int Order, class V>
+struct FactorJets {
+    DualJet<Order, V> cos, sin;
+};
+template <int Order, class V>
+[[nodiscard]] DUALQUAT_INLINE FactorJets<Order, V> factor_jets(const SinCos<V>& h, V lambda,
+                                                               V lambda1, V lambda2,
+                                                               const DualNumber<V>& phi) noexcept {
+    const V hd = lambda * phi.dual;
+    FactorJets<Order, V> f{};
+    const DualNumber<V> c{h.cos, -(hd * h.sin)};
+    const DualNumber<V> s{h.sin, hd * h.cos};
+    f.cos.d[0] = c;
+    f.sin.d[0] = s;
+    if constexpr (Order >= 1) {
+        const DualNumber<V> v{lambda1 * phi.real, lambda1 * phi.dual};
+        const DualNumber<V> vs = v * s;
+        f.cos.d[1] = {-vs.real, -vs.dual};
+        f.sin.d[1] = v * c;
+        if constexpr (Order >= 2) {
+            const DualNumber<V> w{lambda2 * phi.real, lambda2 * phi.dual};
+            const DualNumber<V> v2 = v * v;
+            const DualNumber<V> ws = w * s;
+            f.cos.d[2] = DualNumber<V>{-ws.real, -ws.dual} - v2 * c;
+            f.sin.d[2] = w * c - v2 * s;
+        }
+    }
+    return f;
+}
+
+/// A pose and its first Order derivatives.
 template <int Order, class T>
-[[nodiscard]] PoseAcceleration<T> cumulative_product(const DualQuaternion<T>& q0,
-                                                     const LogStep<T>* omega,
-                                                     const CumulativeBasis<T>& k) {
+struct PoseJet {
+    DualQuaternion<T> d[static_cast<std::size_t>(Order) + 1];
+};
+
+/// zeta = Q_i A_1 A_2 A_3 with A_j = exp(B~_j Omega_j) = cos(B~_j phi_j) + sin(B~_j phi_j) L_j,
+/// and its derivatives up to Order (in u, or in time with in_time()), docs/math.md §10.4.
+/// Dual numbers commute with dual quaternions, so the product expands over the corners:
+///   zeta = sum_S a_S C_S,   a_S = prod_{j in S} s_j prod_{j not in S} c_j
+/// (c_j, s_j the dual cosine and sine of factor j, C_S = Q_i prod_{j in S} L_j, precomputed),
+/// and a derivative acts on the dual-number coefficients only: zeta^(k) = sum_S a_S^(k) C_S.
+/// Per sample: one sine and cosine per factor, the eight coefficients with their derivatives
+/// (three jet products where a register holds four lanes, the three factors spread over the
+/// lanes as x_1 x_2 with x_1 = (c, s, c, s), x_2 = (c, c, s, s), times c_3 or s_3), then eight
+/// dual numbers times a pose per derivative, in the scalar shape (registers); no
+/// dual-quaternion product (the chain z_j = z_{j-1} A_j takes five for value and velocity, the
+/// textbook product rule twelve). The sines are the library's sincos (<cmath> for an angle
+/// beyond its reduction range).
+template <int Order, class T>
+[[nodiscard]] PoseJet<Order, T> cumulative_product(const SegmentCorners<T>& corners,
+                                                   const CumulativeBasis<T>& k) {
     using Q = ScalarShape<T>;
-    const auto lanes = [](T x) { return from_lanes<Q>(x); };
-    T h[4] = {k.b[0] * omega[0].phi.real, k.b[1] * omega[1].phi.real, k.b[2] * omega[2].phi.real,
-              T(0)};
-    T sn[4]{};
-    T cs[4]{};
-    const auto one_by_one = [&] {
-        for (int j = 0; j < 3; ++j) {
-            const SinCos<T> one = sincos(h[j]);
+    constexpr std::size_t orders = static_cast<std::size_t>(Order) + 1;
+    T coef[orders][2][8];  // a_S^(o): [o][real, dual][s], all written below
+#if DUALQUAT_SIMD
+    using P = simd::Pack<T, 16, sizeof(T) / 4>;  // four lanes: factor j in lane j
+    using Jet = DualJet<Order, P>;
+    const P lambda = simd::load<P>(k.b);
+    const DualNumber<P> phi{simd::load<P>(corners.half_angle),
+                            simd::load<P>(corners.half_distance)};
+    SinCos<P> h = sincos_reduced(lambda * phi.real);
+    if (simd::any(h.outside)) {  // an angle beyond the reduction range: <cmath>
+        T x[4]{};
+        T sn[4]{};
+        T cs[4]{};
+        simd::store(x, lambda * phi.real);
+        for (std::size_t j = 0; j < 4; ++j) {
+            const SinCos<T> one = sincos(x[j]);
             sn[j] = one.sin;
             cs[j] = one.cos;
         }
-    };
-#if DUALQUAT_SIMD
-    using P = simd::Pack<T, 16, sizeof(T) / 4>;  // four lanes
-    const SinCos<P> trig = sincos_reduced(simd::load<P>(h));
-    simd::store(sn, trig.sin);
-    simd::store(cs, trig.cos);
-    if (simd::any(trig.outside)) one_by_one();
-#else
-    one_by_one();
-#endif
-    Pose<Q> z = scalar_pose(q0);
-    Pose<Q> z1{};  // z'
-    Pose<Q> z2{};  // z''
-    // Unrolled: the first factor has z' = z'' = 0, and -O2 keeps the loop otherwise.
-    simd::each<3>([&](auto jc) DUALQUAT_LAMBDA_INLINE {
-        constexpr int j = decltype(jc)::value;
-        const DualNumber<T>& phi = omega[j].phi;
-        const Pose<Q> line = scalar_pose(omega[j].line);
-        // cos and sin of the dual angle B~ phi = h + eps hd: c - eps hd s, s + eps hd c.
-        const T hd = k.b[j] * phi.dual;
-        const auto c = lanes(cs[j]);
-        const auto cd = lanes(-hd * sn[j]);
-        const auto s = lanes(sn[j]);
-        const auto sd = lanes(hd * cs[j]);
-        const Pose<Q> zl = product(z, line);
-        if constexpr (Order >= 1) {
-            // v = B~' phi; X = z' + v z L and X L = z' L - v z.
-            const auto va = lanes(k.d1[j] * phi.real);
-            const auto vb = lanes(k.d1[j] * phi.dual);
-            Pose<Q> z1l{};
-            if constexpr (j > 0) z1l = product(z1, line);
-            const Pose<Q> x1 = z1 + times_dual_number(zl, va, vb);
-            const Pose<Q> x1l = z1l - times_dual_number(z, va, vb);
-            if constexpr (Order >= 2) {
-                // a = B~'' phi, z Omega^2 = -phi^2 z: X = z'' + 2 v z' L + a z L - v^2 z and
-                // X L = z'' L - 2 v z' - a z - v^2 z L.
-                const T v0 = k.d1[j] * phi.real;
-                const T v1 = k.d1[j] * phi.dual;
-                const auto wa = lanes(T(2) * v0);
-                const auto wb = lanes(T(2) * v1);
-                const auto aa = lanes(k.d2[j] * phi.real);
-                const auto ab = lanes(k.d2[j] * phi.dual);
-                const auto qa = lanes(v0 * v0);
-                const auto qb = lanes(T(2) * v0 * v1);
-                Pose<Q> z2l{};
-                if constexpr (j > 0) z2l = product(z2, line);
-                const Pose<Q> x2 = z2 + times_dual_number(z1l, wa, wb) +
-                                   times_dual_number(zl, aa, ab) - times_dual_number(z, qa, qb);
-                const Pose<Q> x2l = z2l - times_dual_number(z1, wa, wb) -
-                                    times_dual_number(z, aa, ab) - times_dual_number(zl, qa, qb);
-                z2 = times_dual_number(x2, c, cd) + times_dual_number(x2l, s, sd);
-            }
-            z1 = times_dual_number(x1, c, cd) + times_dual_number(x1l, s, sd);
+        h.sin = simd::load<P>(sn);
+        h.cos = simd::load<P>(cs);
+    }
+    const FactorJets<Order, P> f = factor_jets<Order>(h, lambda, simd::load<P>(k.d1),
+                                                      simd::load<P>(k.d2), phi);
+    // Lane patterns of the factors: pick<I...> takes lane I of (cos lanes, sin lanes).
+    const auto spread = [](const Jet& c, const Jet& s, auto pattern) DUALQUAT_LAMBDA_INLINE {
+        Jet out{};
+        for (std::size_t o = 0; o < orders; ++o) {
+            out.d[o] = {pattern(c.d[o].real, s.d[o].real), pattern(c.d[o].dual, s.d[o].dual)};
         }
-        z = times_dual_number(z, c, cd) + times_dual_number(zl, s, sd);
-    });
-    return {to_dual_quaternion(z), to_dual_quaternion(z1), to_dual_quaternion(z2)};
+        return out;
+    };
+    const Jet x1 = spread(f.cos, f.sin, [](P c, P s) { return simd::pick<0, 4, 0, 4>(c, s); });
+    const Jet x2 = spread(f.cos, f.sin, [](P c, P s) { return simd::pick<1, 1, 5, 5>(c, s); });
+    const Jet x3c = spread(f.cos, f.sin, [](P c, P s) { return simd::pick<2, 2, 2, 2>(c, s); });
+    const Jet x3s = spread(f.cos, f.sin, [](P c, P s) { return simd::pick<6, 6, 6, 6>(c, s); });
+    const Jet pair = x1 * x2;
+    const Jet lo = pair * x3c;  // s = 0..3
+    const Jet hi = pair * x3s;  // s = 4..7
+    for (std::size_t o = 0; o < orders; ++o) {
+        simd::store(coef[o][0], lo.d[o].real);
+        simd::store(coef[o][1], lo.d[o].dual);
+        simd::store(coef[o][0] + 4, hi.d[o].real);
+        simd::store(coef[o][1] + 4, hi.d[o].dual);
+    }
+#else
+    FactorJets<Order, T> f[3];
+    for (std::size_t j = 0; j < 3; ++j) {
+        f[j] = factor_jets<Order>(sincos(k.b[j] * corners.half_angle[j]), k.b[j], k.d1[j],
+                                  k.d2[j], {corners.half_angle[j], corners.half_distance[j]});
+    }
+    const auto x = [&f](std::size_t j, std::size_t bit) { return bit ? f[j].sin : f[j].cos; };
+    for (std::size_t s = 0; s < 8; ++s) {
+        const DualJet<Order, T> a = x(0, s & 1) * x(1, (s >> 1) & 1) * x(2, s >> 2);
+        for (std::size_t o = 0; o < orders; ++o) {
+            coef[o][0][s] = a.d[o].real;
+            coef[o][1][s] = a.d[o].dual;
+        }
+    }
+#endif
+    Pose<Q> out[orders]{};
+    for (std::size_t s = 0; s < 8; ++s) {
+        const Pose<Q> c = scalar_pose(corners.p[s]);
+        simd::each<orders>([&](auto oc) DUALQUAT_LAMBDA_INLINE {
+            constexpr std::size_t o = decltype(oc)::value;
+            out[o] = out[o] + times_dual_number(c, from_lanes<Q>(coef[o][0][s]),
+                                                from_lanes<Q>(coef[o][1][s]));
+        });
+    }
+    PoseJet<Order, T> r{};
+    for (std::size_t o = 0; o < orders; ++o) r.d[o] = to_dual_quaternion(out[o]);
+    return r;
 }
 
 /// Segment i at u, derivatives in time (d/dt = (d/du) / dt).
 template <int Order, class T>
-[[nodiscard]] PoseAcceleration<T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
-    const CumulativeBasis<T> k = in_time(cumulative_cubic_basis(u), T(1) / s.dt());
-    const LogStep<T>* omega = s.steps().data() + i;  // Omega_{i+1..i+3}
-    if (s.form() == SplineForm::coupled) {
-        return cumulative_product<Order>(s.controls()[i], omega, k);
-    }
+[[nodiscard]] PoseJet<Order, T> bspline_segment(const CubicBSpline<T>& s, std::size_t i, T u) {
+    const CumulativeBasis<T> k = in_time(cumulative_cubic_basis(u), s.inverse_dt());
+    PoseJet<Order, T> rot = cumulative_product<Order>(s.corners()[i], k);
+    if (s.form() == SplineForm::coupled) return rot;
     // Split: the rotation by the same product on rotations (dual parts zero), the translation
     // p = p_i + sum B~_j (p_{i+j} - p_{i+j-1}); then zeta = r + eps 1/2 p r and its derivatives.
-    const PoseAcceleration<T> rot =
-        cumulative_product<Order>(from_rotation(s.controls()[i].real), omega, k);
     const Vector3<T>* p = s.translations().data() + i;
     Vector3<T> pos = p[0];
     Vector3<T> vel{T(0), T(0), T(0)};
@@ -955,14 +1072,26 @@ template <int Order, class T>
         vel = vel + k.d1[j] * dp;
         acc = acc + k.d2[j] * dp;
     }
-    const Quaternion<T>& r = rot.pose.real;
-    const Quaternion<T>& r1 = rot.first.real;
-    const Quaternion<T>& r2 = rot.second.real;
     const Quaternion<T> P = pure(pos);
     const Quaternion<T> V = pure(vel);
-    return {{r, T(0.5) * (P * r)},
-            {r1, T(0.5) * (V * r + P * r1)},
-            {r2, T(0.5) * (pure(acc) * r + T(2) * (V * r1) + P * r2)}};
+    const Quaternion<T> r = rot.d[0].real;
+    rot.d[0].dual = T(0.5) * (P * r);
+    if constexpr (Order >= 1) rot.d[1].dual = T(0.5) * (V * r + P * rot.d[1].real);
+    if constexpr (Order >= 2) {
+        rot.d[2].dual =
+            T(0.5) * (pure(acc) * r + T(2) * (V * rot.d[1].real) + P * rot.d[2].real);
+    }
+    return rot;
+}
+
+/// The public derivative aggregates of a pose jet.
+template <class T>
+[[nodiscard]] PoseVelocity<T> velocity_of(const PoseJet<1, T>& z) noexcept {
+    return {z.d[0], z.d[1]};
+}
+template <class T>
+[[nodiscard]] PoseAcceleration<T> acceleration_of(const PoseJet<2, T>& z) noexcept {
+    return {z.d[0], z.d[1], z.d[2]};
 }
 
 /// The segment of t and its parameter: i = floor((t - t0) / dt) within [0, segments - 1],
@@ -989,7 +1118,8 @@ template <class T>
 [[nodiscard]] PoseAcceleration<T> sample_segment(const CubicBSpline<T>& spline, std::size_t segment,
                                                  scalar_t<T> u) {
     DUALQUAT_ASSERT(segment < spline.segments(), "sample_segment: no such segment");
-    return detail::bspline_segment<2>(spline, std::min(segment, spline.segments() - 1), T(u));
+    return detail::acceleration_of(
+        detail::bspline_segment<2>(spline, std::min(segment, spline.segments() - 1), T(u)));
 }
 
 /// @brief The spline's pose at time t (outside [t0, t0 + segments dt] the end segments'
@@ -997,16 +1127,15 @@ template <class T>
 template <class T>
 [[nodiscard]] DualQuaternion<T> sample(const CubicBSpline<T>& spline, scalar_t<T> t) {
     const auto [i, u] = detail::bspline_locate(spline, T(t));
-    return detail::bspline_segment<0>(spline, i, u).pose;
+    return detail::bspline_segment<0>(spline, i, u).d[0];
 }
 
-/// @brief The pose and its time derivative (five dual-quaternion products, docs/math.md §10.4;
-/// body_twist() for velocities).
+/// @brief The pose and its time derivative (sixteen dual numbers times a corner pose, no
+/// dual-quaternion product: docs/math.md §10.4; body_twist() for velocities).
 template <class T>
 [[nodiscard]] PoseVelocity<T> sample_velocity(const CubicBSpline<T>& spline, scalar_t<T> t) {
     const auto [i, u] = detail::bspline_locate(spline, T(t));
-    const PoseAcceleration<T> r = detail::bspline_segment<1>(spline, i, u);
-    return {r.pose, r.first};
+    return detail::velocity_of(detail::bspline_segment<1>(spline, i, u));
 }
 
 /// @brief The pose with its first and second time derivatives (C^2 across segments).
@@ -1014,7 +1143,7 @@ template <class T>
 [[nodiscard]] PoseAcceleration<T> sample_acceleration(const CubicBSpline<T>& spline,
                                                       scalar_t<T> t) {
     const auto [i, u] = detail::bspline_locate(spline, T(t));
-    return detail::bspline_segment<2>(spline, i, u);
+    return detail::acceleration_of(detail::bspline_segment<2>(spline, i, u));
 }
 
 // -------------------------------------------------- interpolating C^1 spline (cumulative Hermite)
@@ -1030,9 +1159,9 @@ template <class T>
 [[nodiscard]] constexpr CumulativeBasis<T> cumulative_bernstein_basis(T u) noexcept {
     const T v = T(1) - u;
     const T u2 = u * u;
-    return {{T(1) - v * v * v, T(3) * u2 - T(2) * u2 * u, u2 * u},
-            {T(3) * v * v, T(6) * u * v, T(3) * u2},
-            {T(-6) * v, T(6) - T(12) * u, T(6) * u}};
+    return {{T(1) - v * v * v, T(3) * u2 - T(2) * u2 * u, u2 * u, T(0)},
+            {T(3) * v * v, T(6) * u * v, T(3) * u2, T(0)},
+            {T(-6) * v, T(6) - T(12) * u, T(6) * u, T(0)}};
 }
 
 }  // namespace DUALQUAT_ABI
@@ -1078,6 +1207,10 @@ public:
     [[nodiscard]] const std::vector<detail::LogStep<T>>& segment_logs() const noexcept {
         return omega_;
     }
+    /// Per interval the eight corner poses zeta_i prod_{j in S} L_j of its three steps.
+    [[nodiscard]] const std::vector<detail::SegmentCorners<T>>& corners() const noexcept {
+        return corners_;
+    }
 
 private:
     explicit InterpolatingSpline(Track<T> keys) : keys_(std::move(keys)) {
@@ -1109,10 +1242,12 @@ private:
             omega_.push_back(detail::log_step(w1));
             omega_.push_back(detail::log_step(log(mid)));
             omega_.push_back(detail::log_step(w3));
+            corners_.push_back(detail::segment_corners(z[k], omega_.data() + 3 * k));
         }
     }
     Track<T> keys_;
     std::vector<detail::LogStep<T>> omega_;
+    std::vector<detail::SegmentCorners<T>> corners_;
 };
 
 }  // namespace DUALQUAT_ABI
@@ -1121,16 +1256,17 @@ namespace detail {
 inline namespace DUALQUAT_ABI {
 
 template <int Order, class T>
-[[nodiscard]] PoseAcceleration<T> interpolating_eval(const InterpolatingSpline<T>& s, T t) {
+[[nodiscard]] PoseJet<Order, T> interpolating_eval(const InterpolatingSpline<T>& s, T t) {
     const std::vector<T>& times = s.times();
     if (times.size() == 1) {
-        return {s.poses()[0], {}, {}};
+        PoseJet<Order, T> still{};
+        still.d[0] = s.poses()[0];
+        return still;
     }
     const std::size_t i = find_segment(times, t);
     const T h = times[i + 1] - times[i];
     return cumulative_product<Order>(
-        s.poses()[i], s.segment_logs().data() + 3 * i,
-        in_time(cumulative_bernstein_basis((t - times[i]) / h), T(1) / h));
+        s.corners()[i], in_time(cumulative_bernstein_basis((t - times[i]) / h), T(1) / h));
 }
 
 }  // namespace DUALQUAT_ABI
@@ -1141,19 +1277,18 @@ inline namespace DUALQUAT_ABI {
 /// @brief The interpolating spline at time t (interval by binary search, O(log n)).
 template <class T>
 [[nodiscard]] DualQuaternion<T> sample(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
-    return detail::interpolating_eval<0>(spline, T(t)).pose;
+    return detail::interpolating_eval<0>(spline, T(t)).d[0];
 }
 /// @brief The pose and its time derivative.
 template <class T>
 [[nodiscard]] PoseVelocity<T> sample_velocity(const InterpolatingSpline<T>& spline, scalar_t<T> t) {
-    const PoseAcceleration<T> r = detail::interpolating_eval<1>(spline, T(t));
-    return {r.pose, r.first};
+    return detail::velocity_of(detail::interpolating_eval<1>(spline, T(t)));
 }
 /// @brief The pose with its first and second time derivatives (the second jumps at keys).
 template <class T>
 [[nodiscard]] PoseAcceleration<T> sample_acceleration(const InterpolatingSpline<T>& spline,
                                                       scalar_t<T> t) {
-    return detail::interpolating_eval<2>(spline, T(t));
+    return detail::acceleration_of(detail::interpolating_eval<2>(spline, T(t)));
 }
 
 }  // namespace DUALQUAT_ABI

@@ -595,6 +595,30 @@ DUALQUAT_INLINE void zip(R& v0, R& v1, R& v2, R& v3, R& v4, R& v5, R& v6, R& v7)
 
 }  // namespace shuffle
 
+/// Lanes of two four-lane packs of 16-byte registers (four floats, or two registers of two
+/// doubles): lane k of the result is lane I_k of the eight lanes of a then b. The corner
+/// coefficients of the splines (trajectory.hpp) spread three factors over lanes this way.
+template <int I, class T, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE reg_t<T, 16> pick_register(const Pack<T, 16, K>& a,
+                                                         const Pack<T, 16, K>& b) noexcept {
+    return (I < 4 ? a : b).p[(I % 4) / 2];
+}
+template <int I0, int I1, int I2, int I3, class T, std::size_t K>
+[[nodiscard]] DUALQUAT_INLINE Pack<T, 16, K> pick(const Pack<T, 16, K>& a,
+                                                  const Pack<T, 16, K>& b) noexcept {
+    static_assert(Pack<T, 16, K>::size == 4, "four lanes");
+    Pack<T, 16, K> out{};
+    if constexpr (K == 1) {
+        out.p[0] = __builtin_shufflevector(a.p[0], b.p[0], I0, I1, I2, I3);
+    } else {  // output register r from lanes I_{2r}, I_{2r+1}, two per register
+        out.p[0] = __builtin_shufflevector(pick_register<I0>(a, b), pick_register<I1>(a, b),
+                                           I0 % 2, 2 + I1 % 2);
+        out.p[1] = __builtin_shufflevector(pick_register<I2>(a, b), pick_register<I3>(a, b),
+                                           I2 % 2, 2 + I3 % 2);
+    }
+    return out;
+}
+
 /// N = W / sizeof(T) elements of C components (C = 8: dual quaternions, C = 3: vectors) stored
 /// one after the other at p, into one register per component (lane i = element i), and back.
 /// The 8N values have index (lane, component) = 8 lane + component and must get
