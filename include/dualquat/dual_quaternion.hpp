@@ -57,23 +57,18 @@ struct Pose {
     Q r, d;
 };
 
-/// The product r_a r_b + eps (r_a d_b + d_a r_b) of two poses in a shape: operator* in
-/// registers, and the splines' chains of products (trajectory.hpp).
+/// The product r_a r_b + eps (r_a d_b + d_a r_b) of two poses in a shape (operator* in
+/// registers).
 template <class Q>
 [[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> product(const Pose<Q>& a,
                                                         const Pose<Q>& b) noexcept {
     return {product(a.r, b.r), product(a.r, b.d) + product(a.d, b.r)};
 }
-/// Componentwise sum and difference of poses in a shape.
+/// Componentwise sum of poses in a shape (the splines' corner sums, trajectory.hpp).
 template <class Q>
 [[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> operator+(const Pose<Q>& a,
                                                           const Pose<Q>& b) noexcept {
     return {a.r + b.r, a.d + b.d};
-}
-template <class Q>
-[[nodiscard]] DUALQUAT_INLINE constexpr Pose<Q> operator-(const Pose<Q>& a,
-                                                          const Pose<Q>& b) noexcept {
-    return {a.r - b.r, a.d - b.d};
 }
 
 }  // namespace DUALQUAT_ABI
