@@ -177,12 +177,11 @@ const dqbench::Registrar rows{[] {
                      .as_baseline("Q prod exp(B~ Omega), derivative by the product rule")
                      .in_section(kSection),
                  BM_bspline_velocity_textbook<float>, BM_bspline_velocity_textbook<double>);
-    dqbench::add(
-        Row{"bspline_velocity", "dualquat"}
-            .versus("bspline_velocity/textbook", 0.5)
-            .describe("cumulative B-spline, value + velocity (corner sums: math.md 10.4)")
-            .in_section(kSection),
-        BM_bspline_velocity<float>, BM_bspline_velocity<double>);
+    dqbench::add(Row{"bspline_velocity", "dualquat"}
+                     .versus("bspline_velocity/textbook", 0.5)
+                     .describe("cumulative B-spline, value + velocity (corner sums: math.md 10.4)")
+                     .in_section(kSection),
+                 BM_bspline_velocity<float>, BM_bspline_velocity<double>);
     dqbench::add(Row{"bspline_velocity_vs_sclerp", "dualquat"}
                      .versus("sclerp/dualquat", 4.0)
                      .describe("the same, against one scalar sclerp")

@@ -147,8 +147,7 @@ TEST_SUITE("fast math") {
 TEST_SUITE("simd") {
     // The splines' corner coefficients spread three factors over four lanes with pick
     // (trajectory.hpp); four floats are one register, four doubles two.
-    TEST_CASE_TEMPLATE("pick takes lane I of a then b, in one register or two", T, float,
-                       double) {
+    TEST_CASE_TEMPLATE("pick takes lane I of a then b, in one register or two", T, float, double) {
         using P = dq::detail::simd::Pack<T, 16, sizeof(T) / 4>;
         const T a_lanes[4] = {T(10), T(11), T(12), T(13)};
         const T b_lanes[4] = {T(20), T(21), T(22), T(23)};

@@ -1002,8 +1002,8 @@ template <int Order, class T>
         h.sin = simd::load<P>(sn);
         h.cos = simd::load<P>(cs);
     }
-    const FactorJets<Order, P> f = factor_jets<Order>(h, lambda, simd::load<P>(k.d1),
-                                                      simd::load<P>(k.d2), phi);
+    const FactorJets<Order, P> f =
+        factor_jets<Order>(h, lambda, simd::load<P>(k.d1), simd::load<P>(k.d2), phi);
     // Lane patterns of the factors: pick<I...> takes lane I of (cos lanes, sin lanes).
     const auto spread = [](const Jet& c, const Jet& s, auto pattern) DUALQUAT_LAMBDA_INLINE {
         Jet out{};
@@ -1028,8 +1028,8 @@ template <int Order, class T>
 #else
     FactorJets<Order, T> f[3];
     for (std::size_t j = 0; j < 3; ++j) {
-        f[j] = factor_jets<Order>(sincos(k.b[j] * corners.half_angle[j]), k.b[j], k.d1[j],
-                                  k.d2[j], {corners.half_angle[j], corners.half_distance[j]});
+        f[j] = factor_jets<Order>(sincos(k.b[j] * corners.half_angle[j]), k.b[j], k.d1[j], k.d2[j],
+                                  {corners.half_angle[j], corners.half_distance[j]});
     }
     const auto x = [&f](std::size_t j, std::size_t bit) { return bit ? f[j].sin : f[j].cos; };
     for (std::size_t s = 0; s < 8; ++s) {
@@ -1078,8 +1078,7 @@ template <int Order, class T>
     rot.d[0].dual = T(0.5) * (P * r);
     if constexpr (Order >= 1) rot.d[1].dual = T(0.5) * (V * r + P * rot.d[1].real);
     if constexpr (Order >= 2) {
-        rot.d[2].dual =
-            T(0.5) * (pure(acc) * r + T(2) * (V * rot.d[1].real) + P * rot.d[2].real);
+        rot.d[2].dual = T(0.5) * (pure(acc) * r + T(2) * (V * rot.d[1].real) + P * rot.d[2].real);
     }
     return rot;
 }

@@ -611,10 +611,10 @@ template <int I0, int I1, int I2, int I3, class T, std::size_t K>
     if constexpr (K == 1) {
         out.p[0] = __builtin_shufflevector(a.p[0], b.p[0], I0, I1, I2, I3);
     } else {  // output register r from lanes I_{2r}, I_{2r+1}, two per register
-        out.p[0] = __builtin_shufflevector(pick_register<I0>(a, b), pick_register<I1>(a, b),
-                                           I0 % 2, 2 + I1 % 2);
-        out.p[1] = __builtin_shufflevector(pick_register<I2>(a, b), pick_register<I3>(a, b),
-                                           I2 % 2, 2 + I3 % 2);
+        out.p[0] = __builtin_shufflevector(pick_register<I0>(a, b), pick_register<I1>(a, b), I0 % 2,
+                                           2 + I1 % 2);
+        out.p[1] = __builtin_shufflevector(pick_register<I2>(a, b), pick_register<I3>(a, b), I2 % 2,
+                                           2 + I3 % 2);
     }
     return out;
 }
