@@ -237,4 +237,27 @@ if(Python3_Interpreter_FOUND)
                    "${_dq_webgl_page}" "${_dq_webgl_expected}")
   set_tests_properties(webgl.skinning.chromium PROPERTIES
     FIXTURES_REQUIRED dq_webgl_page LABELS webgl SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The same on the character's own vertices and bones (assimp-testmodels' Testwuson.X), when
+  # Assimp and the model are installed.
+  find_package(assimp CONFIG QUIET)
+  set(_dq_character "/usr/share/assimp/models/X/Testwuson.X")
+  if(TARGET assimp::assimp AND EXISTS "${_dq_character}")
+    target_link_libraries(dualquat_webgl_skinning_page PRIVATE assimp::assimp)
+    target_include_directories(dualquat_webgl_skinning_page PRIVATE "${PROJECT_SOURCE_DIR}/examples")
+    target_compile_definitions(dualquat_webgl_skinning_page PRIVATE DUALQUAT_WEBGL_HAVE_ASSIMP)
+    set(_dq_webgl_character_page "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning_character.html")
+    set(_dq_webgl_character_expected
+        "${CMAKE_CURRENT_BINARY_DIR}/webgl_skinning_character_expected.json")
+    add_test(NAME webgl.skinning.character.page
+             COMMAND dualquat_webgl_skinning_page "${PROJECT_SOURCE_DIR}/shaders"
+                     "${_dq_webgl_character_page}" "${_dq_webgl_character_expected}"
+                     "${_dq_character}")
+    set_tests_properties(webgl.skinning.character.page PROPERTIES
+      FIXTURES_SETUP dq_webgl_character_page LABELS webgl)
+    add_test(NAME webgl.skinning.character.chromium
+             COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/webgl/check_webgl_skinning.py"
+                     "${_dq_webgl_character_page}" "${_dq_webgl_character_expected}")
+    set_tests_properties(webgl.skinning.character.chromium PROPERTIES
+      FIXTURES_REQUIRED dq_webgl_character_page LABELS webgl SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()

@@ -1,11 +1,14 @@
-// Writes the WebGL2 page of the GPU skinning test and the CPU kernel's answers: a generated mesh
-// (512 vertices, 4 influences, uint8 joints, 32 bones within a half turn of each other) skinned by
+// Writes the WebGL2 page of the GPU skinning test and the CPU kernel's answers: a mesh skinned by
 // batch::skin_dq and batch::skin_lbs in float, and a page that skins the same mesh in vertex
 // shaders built from shaders/dq_skinning.glsl and shaders/lbs_skinning.glsl with transform
 // feedback and writes what it read back into its DOM. check_webgl_skinning.py runs the page in
-// headless Chromium and compares.
-// usage: webgl_skinning_page SHADER_DIR OUT.html OUT_expected.json
+// headless Chromium and compares. The mesh is either generated (512 vertices, 4 influences, uint8
+// joints, 32 bones within a half turn of each other, both signs) or, given CHARACTER (built with
+// Assimp), the character's own: its bind-pose vertices, influences and the bones of its first
+// animation halfway through (the rigid part for DQS, the skin matrices for LBS).
+// usage: webgl_skinning_page SHADER_DIR OUT.html OUT_expected.json [CHARACTER]
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,12 +21,32 @@
 #include <dualquat/dualquat.hpp>
 #include <dualquat/skinning.hpp>
 
+#ifdef DUALQUAT_WEBGL_HAVE_ASSIMP
+#include "support/assimp_rig.hpp"
+#endif
+
 namespace dq = dualquat;
 namespace db = dualquat::batch;
 
 namespace {
 
-constexpr std::size_t n = 512, bones = 32;
+/// What the page and the CPU kernels skin: poses as DQs and as the rows of 3x4 matrices.
+struct Mesh {
+    std::size_t n = 0, bones = 0;
+    std::vector<dq::DualQuaternionf> palette;
+    std::vector<float> real, dual, rows;  // vec4(x, y, z, w) per quaternion; 3 rows per matrix
+    std::vector<float> pos, nrm, w;
+    std::vector<std::uint8_t> joints;
+
+    void add_bone(const dq::DualQuaternionf& z, const std::array<float, 16>& m) {
+        palette.push_back(z);
+        real.insert(real.end(), {z.real.x, z.real.y, z.real.z, z.real.w});
+        dual.insert(dual.end(), {z.dual.x, z.dual.y, z.dual.z, z.dual.w});
+        rows.insert(rows.end(),
+                    {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
+        ++bones;
+    }
+};
 
 std::string read(const std::string& path) {
     std::ifstream f(path);
@@ -46,20 +69,12 @@ std::string json(const V& v) {
     return s.str();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: %s SHADER_DIR OUT.html OUT_expected.json\n", argv[0]);
-        return 2;
-    }
+void generated_mesh(Mesh& mesh) {
     std::mt19937_64 bits(77);
     const auto uniform = [&](double lo, double hi) {
         return lo + (hi - lo) * static_cast<double>(bits() >> 11) * 0x1p-53;
     };
-    std::vector<dq::DualQuaternionf> palette;
-    std::vector<float> real, dual, rows;  // vec4(x, y, z, w) per quaternion; 3 rows per matrix
-    for (std::size_t b = 0; b < bones; ++b) {
+    for (std::size_t b = 0; b < 32; ++b) {
         const double ax = uniform(-1, 1), ay = uniform(-1, 1), az = uniform(-1, 1);
         const double len = std::sqrt(ax * ax + ay * ay + az * az) + 1e-12;
         const double half = 0.5 * uniform(0, 3.0);
@@ -68,30 +83,81 @@ int main(int argc, char** argv) {
         dq::DualQuaternionf z = dq::normalize(dq::from_rotation_translation(
             r, dq::Vector3f{float(uniform(-2, 2)), float(uniform(-2, 2)), float(uniform(-2, 2))}));
         if (b % 3 == 1) z = -z;  // both signs
-        palette.push_back(z);
-        real.insert(real.end(), {z.real.x, z.real.y, z.real.z, z.real.w});
-        dual.insert(dual.end(), {z.dual.x, z.dual.y, z.dual.z, z.dual.w});
-        const auto m = dq::to_matrix(z);
-        rows.insert(rows.end(),
-                    {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
+        mesh.add_bone(z, dq::to_matrix(z));
     }
-    std::vector<db::Matrix3x4<float>> mats(bones);
-    for (std::size_t b = 0; b < bones; ++b) {
-        for (std::size_t e = 0; e < 12; ++e) mats[b][e] = rows[12 * b + e];
-    }
-    std::vector<float> pos, nrm, w;
-    std::vector<std::uint8_t> joints;
-    for (std::size_t i = 0; i < n; ++i) {
-        for (int c = 0; c < 3; ++c) pos.push_back(float(uniform(-1, 1)));
+    mesh.n = 512;
+    for (std::size_t i = 0; i < mesh.n; ++i) {
+        for (int c = 0; c < 3; ++c) mesh.pos.push_back(float(uniform(-1, 1)));
         const double x = uniform(-1, 1), y = uniform(-1, 1), zz = uniform(-1, 1);
         const double l = std::sqrt(x * x + y * y + zz * zz) + 1e-12;
-        nrm.insert(nrm.end(), {float(x / l), float(y / l), float(zz / l)});
+        mesh.nrm.insert(mesh.nrm.end(), {float(x / l), float(y / l), float(zz / l)});
         double ws[4], sum = 0;
         for (double& v : ws) sum += (v = uniform(0.01, 1));
         for (int k = 0; k < 4; ++k) {
-            w.push_back(i % 17 == 0 ? (k == 2 ? 1.0f : 0.0f) : float(ws[k] / sum));
-            joints.push_back(std::uint8_t(bits() % bones));
+            mesh.w.push_back(i % 17 == 0 ? (k == 2 ? 1.0f : 0.0f) : float(ws[k] / sum));
+            mesh.joints.push_back(std::uint8_t(bits() % mesh.bones));
         }
+    }
+}
+
+#ifdef DUALQUAT_WEBGL_HAVE_ASSIMP
+/// The character's bind-pose mesh and its bones at the middle of its first animation.
+bool character_mesh(const std::string& path, Mesh& mesh) {
+    rig::Character c;
+    if (!rig::load(path, c) || c.scene->mNumAnimations == 0) {
+        std::fprintf(stderr, "%s: %s\n", path.c_str(),
+                     c.error.empty() ? "no animation" : c.error.c_str());
+        return false;
+    }
+    const aiAnimation* anim = c.scene->mAnimations[0];
+    rig::Pose pose;
+    if (!rig::pose_at(c, anim, 0.5 * anim->mDuration, pose) || c.bones() > 255) {
+        std::fprintf(stderr, "%s: a bone does not split, or more than 255 bones\n", path.c_str());
+        return false;
+    }
+    for (std::size_t b = 0; b < c.bones(); ++b) mesh.add_bone(pose.rigid[b], pose.matrices[b]);
+    mesh.n = c.vertices();
+    mesh.pos = c.pos;
+    mesh.nrm = c.nrm;
+    mesh.w = c.weights;
+    for (const std::uint16_t j : c.joints) mesh.joints.push_back(std::uint8_t(j));
+    std::printf("%s: %zu vertices, %zu bones, '%s' at %.1f ticks\n", path.c_str(), mesh.n,
+                mesh.bones, anim->mName.C_Str(), 0.5 * anim->mDuration);
+    return true;
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 4 && argc != 5) {
+        std::fprintf(stderr, "usage: %s SHADER_DIR OUT.html OUT_expected.json [CHARACTER]\n",
+                     argv[0]);
+        return 2;
+    }
+    Mesh mesh;
+    if (argc == 5) {
+#ifdef DUALQUAT_WEBGL_HAVE_ASSIMP
+        if (!character_mesh(argv[4], mesh)) return 1;
+#else
+        std::fprintf(stderr, "built without Assimp: no CHARACTER\n");
+        return 2;
+#endif
+    } else {
+        generated_mesh(mesh);
+    }
+    const std::size_t n = mesh.n, bones = mesh.bones;
+    const std::vector<float>& pos = mesh.pos;
+    const std::vector<float>& nrm = mesh.nrm;
+    const std::vector<float>& w = mesh.w;
+    const std::vector<std::uint8_t>& joints = mesh.joints;
+    const std::vector<float>& rows = mesh.rows;
+    const std::vector<float>& real = mesh.real;
+    const std::vector<float>& dual = mesh.dual;
+    const std::vector<dq::DualQuaternionf>& palette = mesh.palette;
+    std::vector<db::Matrix3x4<float>> mats(bones);
+    for (std::size_t b = 0; b < bones; ++b) {
+        for (std::size_t e = 0; e < 12; ++e) mats[b][e] = rows[12 * b + e];
     }
     const db::Influences<std::uint8_t, float> inf{joints.data(), 4, w.data(), 16, 4};
     const db::SkinInput<float> in{{pos.data()}, {nrm.data()}, {}};
