@@ -1,0 +1,174 @@
+// Spike (issue 11): can a baseline (SSE2) build run the batch kernels' AVX2 code, chosen at run
+// time, without a second translation unit? The kernel's own templates are instantiated for
+// 32-byte packs inside a function compiled with __attribute__((target("avx2"))): GCC and Clang
+// inline the always_inline formula templates into it (a callee's ISA may be a subset of its
+// caller's) and emit AVX2 code for them.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <dualquat/batch.hpp>
+
+namespace dq = dualquat;
+namespace dd = dualquat::detail;
+namespace simd = dualquat::detail::simd;
+
+template <class T>
+struct Soa {
+    std::vector<T> c[8];
+    explicit Soa(std::size_t n) {
+        for (auto& v : c) v.resize(n);
+    }
+    dq::batch::Components<const T> in() const {
+        return {c[0].data(), c[1].data(), c[2].data(), c[3].data(),
+                c[4].data(), c[5].data(), c[6].data(), c[7].data()};
+    }
+    dq::batch::Components<T> out() {
+        return {c[0].data(), c[1].data(), c[2].data(), c[3].data(),
+                c[4].data(), c[5].data(), c[6].data(), c[7].data()};
+    }
+    void set(std::size_t i, const dq::DualQuaternion<T>& z) {
+        const T v[8] = {z.real.w, z.real.x, z.real.y, z.real.z,
+                        z.dual.w, z.dual.x, z.dual.y, z.dual.z};
+        for (int k = 0; k < 8; ++k) c[k][i] = v[k];
+    }
+};
+
+// pair_loop's whole packs (n a multiple of the lanes), as an always_inline template so that it is
+// compiled with its caller's target.
+template <class V, class Op, class T>
+DUALQUAT_INLINE void packs(const Op& op, dq::batch::Components<const T> a,
+                           dq::batch::Components<const T> b, const T* t,
+                           dq::batch::Components<T> out, std::size_t n) {
+    constexpr std::size_t N = simd::lane_traits<V>::size;
+    const dd::SoaIn<T> ia{a}, ib{b};
+    const dd::SoaOut<T> o{out};
+    for (std::size_t i = 0; i + N <= n; i += N) {
+        const T* ti = t + i;
+        dd::pair_block(
+            op, ia, ib, simd::load<V>(ti), [ti](std::size_t j) { return ti[j]; }, o, i);
+    }
+}
+
+#define PROBE(name, attr, V, Op)                                                                   \
+    template <class T>                                                                             \
+    attr void name(dq::batch::Components<const T> a, dq::batch::Components<const T> b, const T* t, \
+                   dq::batch::Components<T> out, std::size_t n) {                                  \
+        packs<V>(Op, a, b, t, out, n);                                                             \
+    }
+#define AVX2 __attribute__((target("avx2")))
+#define AVX2FMA __attribute__((target("avx2,fma")))
+template <class T>
+using Long16 = simd::Pack<T, 16, 4>;  // the library's packs at SSE2 and AVX2 (batch.hpp)
+template <class T>
+using Long32 = simd::Pack<T, 32, 4>;
+template <class T>
+using Short16 = simd::Pack<T, 16, 1>;
+template <class T>
+using Short32 = simd::Pack<T, 32, 1>;
+template <class T>
+using Long64 = simd::Pack<T, 64, 2>;
+template <class T>
+using Short64 = simd::Pack<T, 64, 1>;
+PROBE(sclerp_sse, , Long16<T>, dd::SclerpOp{})
+PROBE(sclerp_avx2, AVX2, Long32<T>, dd::SclerpOp{})
+PROBE(sclerp_avx2fma, AVX2FMA, Long32<T>, dd::SclerpOp{})
+#define AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw")))
+PROBE(sclerp_avx512, AVX512, Long64<T>, dd::SclerpOp{})
+PROBE(dlb_avx512, AVX512, Short64<T>, dd::DlbOp{})
+PROBE(dlb_sse, , Short16<T>, dd::DlbOp{})
+PROBE(dlb_avx2, AVX2, Short32<T>, dd::DlbOp{})
+PROBE(dlb_avx2fma, AVX2FMA, Short32<T>, dd::DlbOp{})
+
+template <class T>
+void run(const char* type) {
+    constexpr std::size_t n = 4096;
+    Soa<T> a(n), b(n), o(n), ref(n);
+    std::vector<T> t(n);
+    std::mt19937_64 g(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto pose = [&] {
+            dq::Vector3<double> axis{u(g), u(g), u(g)};
+            axis = (1.0 / std::sqrt(dq::dot(axis, axis))) * axis;
+            const dq::DualQuaternion<double> z = dq::from_rotation_translation(
+                dq::from_axis_angle(axis, 3.0 * u(g)), dq::Vector3<double>{u(g), u(g), u(g)});
+            return dq::DualQuaternion<T>{{T(z.real.w), T(z.real.x), T(z.real.y), T(z.real.z)},
+                                         {T(z.dual.w), T(z.dual.x), T(z.dual.y), T(z.dual.z)}};
+        };
+        a.set(i, pose());
+        b.set(i, pose());
+        t[i] = static_cast<T>(u(g));
+    }
+    std::printf("%s\n", type);
+    using Fn = void (*)(dq::batch::Components<const T>, dq::batch::Components<const T>, const T*,
+                        dq::batch::Components<T>, std::size_t);
+    struct Row {
+        const char* name;
+        Fn f;
+        bool runs = true;
+    };
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+    const Fn lib_sclerp = [](auto a_, auto b_, const T* t_, auto o_, std::size_t n_) {
+        dq::batch::sclerp(a_, b_, t_, o_, n_);
+    };
+    const Fn lib_dlb = [](auto a_, auto b_, const T* t_, auto o_, std::size_t n_) {
+        dq::batch::dlb(a_, b_, t_, o_, n_);
+    };
+    const Row rows[] = {{"sclerp library", lib_sclerp},
+                        {"sclerp probe sse", sclerp_sse<T>},
+                        {"sclerp probe avx2", sclerp_avx2<T>, avx2},
+                        {"sclerp probe avx2+fma", sclerp_avx2fma<T>, avx2},
+                        {"sclerp probe avx512", sclerp_avx512<T>, avx512},
+                        {"dlb library", lib_dlb},
+                        {"dlb probe sse", dlb_sse<T>},
+                        {"dlb probe avx2", dlb_avx2<T>, avx2},
+                        {"dlb probe avx2+fma", dlb_avx2fma<T>, avx2},
+                        {"dlb probe avx512", dlb_avx512<T>, avx512}};
+    constexpr int R = 7;
+    constexpr int rows_n = sizeof rows / sizeof rows[0];
+    double ns[rows_n][R];
+    for (int r = 0; r < R; ++r) {
+        for (int k = 0; k < rows_n; ++k) {
+            if (!rows[k].runs) continue;  // that ISA is not on this CPU
+            const auto t0 = std::chrono::steady_clock::now();
+            for (int it = 0; it < 200; ++it) rows[k].f(a.in(), b.in(), t.data(), o.out(), n);
+            ns[k][r] =
+                std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                    .count() /
+                (200.0 * n);
+        }
+    }
+    for (int k = 0; k < rows_n; ++k) {
+        if (!rows[k].runs) {
+            std::printf("%-24s (not on this CPU)\n", rows[k].name);
+            continue;
+        }
+        std::sort(ns[k], ns[k] + R);
+        // bits against the library's result
+        rows[k < 5 ? 0 : 5].f(a.in(), b.in(), t.data(), ref.out(), n);
+        rows[k].f(a.in(), b.in(), t.data(), o.out(), n);
+        double worst = 0;
+        std::size_t differ = 0;
+        for (int c = 0; c < 8; ++c)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double d = std::abs(double(o.c[c][i]) - double(ref.c[c][i]));
+                if (d > 0) ++differ;
+                worst = std::max(worst, d / std::numeric_limits<T>::epsilon());
+            }
+        std::printf(
+            "%-24s median %.2f ns  (min %.2f)  components differing from the library: %zu, max "
+            "%.1f eps\n",
+            rows[k].name, ns[k][R / 2], ns[k][0], differ, worst);
+    }
+}
+int main() {
+    run<float>("float");
+    run<double>("double");
+}

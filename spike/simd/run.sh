@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The runtime-dispatch spike (README.md): patches a copy of the headers (wider_than_target.patch),
+# builds dispatch_probe.cpp with g++ and clang++ at -O2 (baseline SSE2) and -O2 -march=native,
+# runs each. Not part of the CMake build or CI.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$here/../../include" "$work/include"
+patch -s -d "$work" -p1 < "$here/wider_than_target.patch"
+lscpu | grep -E 'Model name|CPU family|^Model:' || true
+for cxx in g++ clang++; do
+    for flags in "-O2" "-O2 -march=native"; do
+        # -Wno-psabi: the fixup function (out of line, baseline ISA) takes 32/64-byte packs.
+        # shellcheck disable=SC2086
+        "$cxx" -std=c++17 $flags -DNDEBUG -Wno-psabi -I"$work/include" "$here/dispatch_probe.cpp" \
+            -o "$work/probe"
+        echo "== $cxx $flags"
+        "$work/probe"
+    done
+done
