@@ -82,16 +82,29 @@ SoaInputs<T>& soa_inputs() {
     return s;
 }
 
-template <class T>
-void BM_sclerp_batch_soa(benchmark::State& state) {
+/// run(a, b, t, out) on the component arrays (SoA) of the pairs.
+template <class T, class Run>
+void soa_batch(benchmark::State& state, const Run& run) {
     const auto& in = inputs<T>();
     auto& s = soa_inputs<T>();
     for (auto _ : state) {
-        dq::batch::sclerp(s.a.view(), s.b.view(), in.t.data(), s.out.view(), pair_count);
+        run(s.a.view(), s.b.view(), in.t.data(), s.out.view());
         benchmark::DoNotOptimize(s.out.c[0].data());
         benchmark::ClobberMemory();
     }
     items(state, pair_count);
+}
+template <class T>
+void BM_sclerp_batch_soa(benchmark::State& state) {
+    soa_batch<T>(state, [](auto a, auto b, const T* t, auto out) {
+        dq::batch::sclerp(a, b, t, out, pair_count);
+    });
+}
+template <class T>
+void BM_dlb_batch_soa(benchmark::State& state) {
+    soa_batch<T>(state, [](auto a, auto b, const T* t, auto out) {
+        dq::batch::dlb(a, b, t, out, pair_count);
+    });
 }
 
 template <class T>
@@ -256,6 +269,11 @@ const dqbench::Registrar rows{[] {
         BM_seplerp_batch<float>, BM_seplerp_batch<double>);
     add(Row{"dlb", "batch"}.versus("dlb/dualquat").describe("batch::dlb, AoS").in_section(s),
         BM_dlb_batch<float>, BM_dlb_batch<double>);
+    add(Row{"dlb", "soa"}
+            .versus("dlb/dualquat")
+            .describe("batch::dlb on batch::Components (SoA)")
+            .in_section(s),
+        BM_dlb_batch_soa<float>, BM_dlb_batch_soa<double>);
     add(Row{"kenlerp_b0.5", "batch"}
             .versus("kenlerp_b0.5/dualquat")
             .describe("batch::kenlerp, beta = 0.5")

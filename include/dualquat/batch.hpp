@@ -162,6 +162,7 @@ template <class T>
 
 template <class T>
 struct AosIn {
+    static constexpr bool interleaved = true;  // packs come from a transposition
     const DualQuaternion<T>* p;
     template <class V>
     [[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load(std::size_t i) const noexcept {
@@ -175,6 +176,7 @@ struct AosIn {
 /// order, then moved into lanes as AosIn does.
 template <class T>
 struct IndexedIn {
+    static constexpr bool interleaved = true;
     const DualQuaternion<T>* p;
     const std::size_t* index;
     template <class V>
@@ -201,6 +203,7 @@ struct AosOut {
 };
 template <class T>
 struct SoaIn {
+    static constexpr bool interleaved = false;  // a pack is one load
     batch::Components<const T> c;
     template <class V>
     [[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load(std::size_t i) const noexcept {
@@ -470,12 +473,14 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     DUALQUAT_ASSERT(all_unit_in(a, n) && all_unit_in(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
 #if DUALQUAT_SIMD
-    if constexpr (simd::register_bytes / sizeof(T) <= 2) {
+    // Two lanes a register (double below AVX) and poses in memory one after the other: the
+    // transposition into packs would cost what the two lanes save, so the screw interpolators
+    // run in stages and DLB in the scalar shape. Component arrays load a pack with one load:
+    // they take the packs (the benchmark's sclerp/soa and dlb/soa rows).
+    if constexpr (simd::register_bytes / sizeof(T) <= 2 && In::interleaved) {
         if constexpr (Op::screw) {
             staged_pair_loop<PerElement>(op, a, b, t, out, n);
         } else {
-            // DLB with two lanes a register: the scalar shape, where the transposition would
-            // cost what the two lanes save.
             for (std::size_t i = 0; i < n; ++i) {
                 out.set(i, dlb_scalar(a.get(i), b.get(i), PerElement ? t[i] : *t));
             }
