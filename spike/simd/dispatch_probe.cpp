@@ -80,6 +80,16 @@ PROBE(sclerp_avx2fma, AVX2FMA, Long32<T>, dd::SclerpOp{})
 #define AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw")))
 PROBE(sclerp_avx512, AVX512, Long64<T>, dd::SclerpOp{})
 PROBE(dlb_avx512, AVX512, Short64<T>, dd::DlbOp{})
+// The same without contraction (AVX-512 implies FMA): g++'s optimize attribute; clang contracts
+// only within an expression and has no such attribute (the rows repeat the ones above).
+#if defined(__clang__)
+#define AVX512_NO_FMA AVX512
+#else
+#define AVX512_NO_FMA \
+    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
+#endif
+PROBE(sclerp_avx512_nofma, AVX512_NO_FMA, Long64<T>, dd::SclerpOp{})
+PROBE(dlb_avx512_nofma, AVX512_NO_FMA, Short64<T>, dd::DlbOp{})
 PROBE(dlb_sse, , Short16<T>, dd::DlbOp{})
 PROBE(dlb_avx2, AVX2, Short32<T>, dd::DlbOp{})
 PROBE(dlb_avx2fma, AVX2FMA, Short32<T>, dd::DlbOp{})
@@ -126,11 +136,13 @@ void run(const char* type) {
                         {"sclerp probe avx2", sclerp_avx2<T>, avx2},
                         {"sclerp probe avx2+fma", sclerp_avx2fma<T>, avx2},
                         {"sclerp probe avx512", sclerp_avx512<T>, avx512},
+                        {"sclerp avx512 no fma", sclerp_avx512_nofma<T>, avx512},
                         {"dlb library", lib_dlb},
                         {"dlb probe sse", dlb_sse<T>},
                         {"dlb probe avx2", dlb_avx2<T>, avx2},
                         {"dlb probe avx2+fma", dlb_avx2fma<T>, avx2},
-                        {"dlb probe avx512", dlb_avx512<T>, avx512}};
+                        {"dlb probe avx512", dlb_avx512<T>, avx512},
+                        {"dlb avx512 no fma", dlb_avx512_nofma<T>, avx512}};
     constexpr int R = 7;
     constexpr int rows_n = sizeof rows / sizeof rows[0];
     double ns[rows_n][R];
@@ -152,7 +164,7 @@ void run(const char* type) {
         }
         std::sort(ns[k], ns[k] + R);
         // bits against the library's result
-        rows[k < 5 ? 0 : 5].f(a.in(), b.in(), t.data(), ref.out(), n);
+        rows[k < 6 ? 0 : 6].f(a.in(), b.in(), t.data(), ref.out(), n);
         rows[k].f(a.in(), b.in(), t.data(), o.out(), n);
         double worst = 0;
         std::size_t differ = 0;
