@@ -33,6 +33,22 @@ struct Soa {
     }
 };
 
+struct Difference {
+    std::size_t components;  // that differ at all
+    double worst_eps;        // the largest difference, in eps (the components are O(1))
+};
+template <class T>
+Difference difference(const Soa<T>& got, const Soa<T>& ref) {
+    Difference d{0, 0};
+    for (int k = 0; k < 8; ++k)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double e = std::abs(double(got.c[k][i]) - double(ref.c[k][i]));
+            d.components += e > 0;
+            d.worst_eps = std::max(d.worst_eps, e / double(std::numeric_limits<T>::epsilon()));
+        }
+    return d;
+}
+
 template <class T>
 struct Pairs {
     Soa<T> a, b, out, ref;
@@ -56,15 +72,8 @@ struct Pairs {
         }
         dq::batch::dlb(a.in(), b.in(), t.data(), ref.out(), n);
     }
-    /// The largest difference to the library's batch::dlb, in eps.
-    double worst_eps() const {
-        double worst = 0;
-        for (int k = 0; k < 8; ++k)
-            for (std::size_t i = 0; i < n; ++i)
-                worst = std::max(worst, std::abs(double(out.c[k][i]) - double(ref.c[k][i])) /
-                                            double(std::numeric_limits<T>::epsilon()));
-        return worst;
-    }
+    /// The largest difference of out to the library's batch::dlb, in eps.
+    double worst_eps() const { return difference(out, ref).worst_eps; }
 };
 
 /// Median ns per element of f() over 7 samples of 200 calls on n elements.

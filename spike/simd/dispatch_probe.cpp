@@ -3,47 +3,17 @@
 // 32-byte packs inside a function compiled with __attribute__((target("avx2"))): GCC and Clang
 // inline the always_inline formula templates into it (a callee's ISA may be a subset of its
 // caller's) and emit AVX2 code for them.
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-#include <random>
-#include <vector>
+#include "common.hpp"
 
-#include <dualquat/batch.hpp>
-
-namespace dq = dualquat;
 namespace dd = dualquat::detail;
 namespace simd = dualquat::detail::simd;
-
-template <class T>
-struct Soa {
-    std::vector<T> c[8];
-    explicit Soa(std::size_t n) {
-        for (auto& v : c) v.resize(n);
-    }
-    dq::batch::Components<const T> in() const {
-        return {c[0].data(), c[1].data(), c[2].data(), c[3].data(),
-                c[4].data(), c[5].data(), c[6].data(), c[7].data()};
-    }
-    dq::batch::Components<T> out() {
-        return {c[0].data(), c[1].data(), c[2].data(), c[3].data(),
-                c[4].data(), c[5].data(), c[6].data(), c[7].data()};
-    }
-    void set(std::size_t i, const dq::DualQuaternion<T>& z) {
-        const T v[8] = {z.real.w, z.real.x, z.real.y, z.real.z,
-                        z.dual.w, z.dual.x, z.dual.y, z.dual.z};
-        for (int k = 0; k < 8; ++k) c[k][i] = v[k];
-    }
-};
+using dualquat::batch::Components;
 
 // pair_loop's whole packs (n a multiple of the lanes), as an always_inline template so that it is
 // compiled with its caller's target.
 template <class V, class Op, class T>
-DUALQUAT_INLINE void packs(const Op& op, dq::batch::Components<const T> a,
-                           dq::batch::Components<const T> b, const T* t,
-                           dq::batch::Components<T> out, std::size_t n) {
+DUALQUAT_INLINE void packs(const Op& op, Components<const T> a, Components<const T> b, const T* t,
+                           Components<T> out, std::size_t n) {
     constexpr std::size_t N = simd::lane_traits<V>::size;
     const dd::SoaIn<T> ia{a}, ib{b};
     const dd::SoaOut<T> o{out};
@@ -54,11 +24,11 @@ DUALQUAT_INLINE void packs(const Op& op, dq::batch::Components<const T> a,
     }
 }
 
-#define PROBE(name, attr, V, Op)                                                                   \
-    template <class T>                                                                             \
-    attr void name(dq::batch::Components<const T> a, dq::batch::Components<const T> b, const T* t, \
-                   dq::batch::Components<T> out, std::size_t n) {                                  \
-        packs<V>(Op, a, b, t, out, n);                                                             \
+#define PROBE(name, attr, V, Op)                                                                \
+    template <class T>                                                                          \
+    attr void name(Components<const T> a, Components<const T> b, const T* t, Components<T> out, \
+                   std::size_t n) {                                                             \
+        packs<V>(Op, a, b, t, out, n);                                                          \
     }
 #define AVX2 __attribute__((target("avx2")))
 #define AVX2FMA __attribute__((target("avx2,fma")))
@@ -96,27 +66,12 @@ PROBE(dlb_avx2fma, AVX2FMA, Short32<T>, dd::DlbOp{})
 
 template <class T>
 void run(const char* type) {
-    constexpr std::size_t n = 4096;
-    Soa<T> a(n), b(n), o(n), ref(n);
-    std::vector<T> t(n);
-    std::mt19937_64 g(7);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto pose = [&] {
-            dq::Vector3<double> axis{u(g), u(g), u(g)};
-            axis = (1.0 / std::sqrt(dq::dot(axis, axis))) * axis;
-            const dq::DualQuaternion<double> z = dq::from_rotation_translation(
-                dq::from_axis_angle(axis, 3.0 * u(g)), dq::Vector3<double>{u(g), u(g), u(g)});
-            return dq::DualQuaternion<T>{{T(z.real.w), T(z.real.x), T(z.real.y), T(z.real.z)},
-                                         {T(z.dual.w), T(z.dual.x), T(z.dual.y), T(z.dual.z)}};
-        };
-        a.set(i, pose());
-        b.set(i, pose());
-        t[i] = static_cast<T>(u(g));
-    }
+    constexpr std::size_t n = spike::n;
+    spike::Pairs<T> p;
+    spike::Soa<T> ref;
     std::printf("%s\n", type);
-    using Fn = void (*)(dq::batch::Components<const T>, dq::batch::Components<const T>, const T*,
-                        dq::batch::Components<T>, std::size_t);
+    using Fn =
+        void (*)(Components<const T>, Components<const T>, const T*, Components<T>, std::size_t);
     struct Row {
         const char* name;
         Fn f;
@@ -126,10 +81,10 @@ void run(const char* type) {
     const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                         __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
     const Fn lib_sclerp = [](auto a_, auto b_, const T* t_, auto o_, std::size_t n_) {
-        dq::batch::sclerp(a_, b_, t_, o_, n_);
+        dualquat::batch::sclerp(a_, b_, t_, o_, n_);
     };
     const Fn lib_dlb = [](auto a_, auto b_, const T* t_, auto o_, std::size_t n_) {
-        dq::batch::dlb(a_, b_, t_, o_, n_);
+        dualquat::batch::dlb(a_, b_, t_, o_, n_);
     };
     const Row rows[] = {{"sclerp library", lib_sclerp},
                         {"sclerp probe sse", sclerp_sse<T>},
@@ -150,7 +105,8 @@ void run(const char* type) {
         for (int k = 0; k < rows_n; ++k) {
             if (!rows[k].runs) continue;  // that ISA is not on this CPU
             const auto t0 = std::chrono::steady_clock::now();
-            for (int it = 0; it < 200; ++it) rows[k].f(a.in(), b.in(), t.data(), o.out(), n);
+            for (int it = 0; it < 200; ++it)
+                rows[k].f(p.a.in(), p.b.in(), p.t.data(), p.out.out(), n);
             ns[k][r] =
                 std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
                     .count() /
@@ -164,20 +120,13 @@ void run(const char* type) {
         }
         std::sort(ns[k], ns[k] + R);
         // bits against the library's result
-        rows[k < 6 ? 0 : 6].f(a.in(), b.in(), t.data(), ref.out(), n);
-        rows[k].f(a.in(), b.in(), t.data(), o.out(), n);
-        double worst = 0;
-        std::size_t differ = 0;
-        for (int c = 0; c < 8; ++c)
-            for (std::size_t i = 0; i < n; ++i) {
-                const double d = std::abs(double(o.c[c][i]) - double(ref.c[c][i]));
-                if (d > 0) ++differ;
-                worst = std::max(worst, d / std::numeric_limits<T>::epsilon());
-            }
+        rows[k < 6 ? 0 : 6].f(p.a.in(), p.b.in(), p.t.data(), ref.out(), n);
+        rows[k].f(p.a.in(), p.b.in(), p.t.data(), p.out.out(), n);
+        const spike::Difference d = spike::difference(p.out, ref);
         std::printf(
             "%-24s median %.2f ns  (min %.2f)  components differing from the library: %zu, max "
             "%.1f eps\n",
-            rows[k].name, ns[k][R / 2], ns[k][0], differ, worst);
+            rows[k].name, ns[k][R / 2], ns[k][0], d.components, d.worst_eps);
     }
 }
 int main() {
