@@ -234,7 +234,8 @@ template <class V>
 template <class Q>
 struct Normalized {
     Q r, d;
-    simd::mask_t<shape_lanes_t<Q>> outside;  // |r|^2 outside the safe range (or NaN)
+    // |r|^2 outside the safe range (or NaN); in packs also |k| > 64 (normalize_kernel)
+    simd::mask_t<shape_lanes_t<Q>> outside;
 };
 
 /// The projection of normalize(), docs/math.md §2: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
@@ -251,12 +252,18 @@ template <class Q>
     // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
     // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
     // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to
-    // eps^2 |k| |r|, in the lanes that need it (where the flag is 0, d - 0 r is d exactly).
+    // eps^2 |k| |r|. One pose makes it here; in packs those lanes are left to the scalar
+    // function with the others outside (rare, and one test fewer for every pack).
     const auto large = simd::abs(to_lanes<Q>(k)) > T(64);
-    if (simd::any(large)) {
-        d = d - (from_lanes<Q>(simd::flag<L>(large)) * (dot4(r, d) / n2)) * r;
+    const auto outside = simd::mask_not(squared_norm_in_safe_range(to_lanes<Q>(n2)));
+    if constexpr (simd::lane_traits<L>::size > 1) {
+        return {inv * r, inv * d, simd::mask_or(outside, large)};
+    } else {
+        if (large) {
+            d = d - (dot4(r, d) / n2) * r;
+        }
+        return {inv * r, inv * d, outside};
     }
-    return {inv * r, inv * d, simd::mask_not(squared_norm_in_safe_range(to_lanes<Q>(n2)))};
 }
 
 // The projection of normalize() for r != 0, when |r|^2 is outside the safe range (|r| below
