@@ -542,9 +542,12 @@ void normalize_loop(const In& in, const Out& out, std::size_t n) {
     }
 }
 
-/// transform_point (conversions.hpp) on packs: point i through pose(i).
+/// transform_point (conversions.hpp) on packs: point i through pose(i). Inlined into its two
+/// callers, so that the one pose of the first is a local there (no store to out can alias it:
+/// it stays in registers instead of being reloaded or copied for every pack).
 template <class V, class PoseAt, class T>
-void transform_loop(const PoseAt& pose_at, const Vector3<T>* p, Vector3<T>* out, std::size_t n) {
+DUALQUAT_INLINE void transform_loop(const PoseAt& pose_at, const Vector3<T>* p, Vector3<T>* out,
+                                    std::size_t n) {
     constexpr std::size_t N = simd::lane_traits<V>::size;
     std::size_t i = 0;
     for (; i + N <= n; i += N) {
@@ -761,8 +764,9 @@ void transform_point(const DualQuaternion<T>& pose, const Vector3<T>* p, Vector3
     DUALQUAT_ASSERT(n == 0 || (p && out), "batch::transform_point: null pointer");
     using V = ::dualquat::detail::ShortLanes<T>;
     const DualQuaternion<V> z = ::dualquat::detail::splat_pose<V>(pose);
-    ::dualquat::detail::transform_loop<V>([&z](std::size_t, std::size_t = 0) noexcept { return z; },
-                                          p, out, n);
+    ::dualquat::detail::transform_loop<V>(
+        [&z](std::size_t, std::size_t = 0) noexcept -> const DualQuaternion<V>& { return z; }, p,
+        out, n);
 }
 
 /// @brief out[i] = transform_point(pose[i], p[i]) for i < n: one pose per point.
