@@ -512,8 +512,13 @@ DUALQUAT_INLINE void normalize_block(const In& in, const Out& out, std::size_t i
     if (!simd::any(r.fixup)) {
         out.store(i, r.z);
     } else {
+        // The out-of-line call gets a copy: with r's own address taken g++ kept r in memory on
+        // the common path too (two stores of every component for every pack). pair_block() is
+        // left as it is: the same copy there made double sclerp on component arrays 3.5x slower
+        // (same instructions; not understood).
+        const LanePoses<V> cold = r;
         store_with_fixups(
-            r, [&](std::size_t j) { return ::dualquat::normalize(in.get(i + j)); }, out, i);
+            cold, [&](std::size_t j) { return ::dualquat::normalize(in.get(i + j)); }, out, i);
     }
 }
 
