@@ -514,8 +514,8 @@ DUALQUAT_INLINE void normalize_block(const In& in, const Out& out, std::size_t i
     } else {
         // The out-of-line call gets a copy: with r's own address taken g++ kept r in memory on
         // the common path too (two stores of every component for every pack). pair_block() is
-        // left as it is: the same copy there made double sclerp on component arrays 3.5x slower
-        // (same instructions; not understood).
+        // left as it is: there the same copy made the double loop on component arrays slower,
+        // with the same instructions (the commit that added this says by how much).
         const LanePoses<V> cold = r;
         store_with_fixups(
             cold, [&](std::size_t j) { return ::dualquat::normalize(in.get(i + j)); }, out, i);
