@@ -88,6 +88,22 @@ HWY_EXPORT(AtanF);
 HWY_EXPORT(AtanD);
 HWY_EXPORT(TargetName);
 
+/// NAME##F (float) or NAME##D (double) for the run's T, through Highway's dynamic or static dispatch.
+#define SPIKE_HWY_CALL(NAME, ...)                           \
+    do {                                                    \
+        if constexpr (std::is_same_v<T, float>) {           \
+            if (dynamic)                                    \
+                HWY_DYNAMIC_DISPATCH(NAME##F)(__VA_ARGS__); \
+            else                                            \
+                HWY_STATIC_DISPATCH(NAME##F)(__VA_ARGS__);  \
+        } else {                                            \
+            if (dynamic)                                    \
+                HWY_DYNAMIC_DISPATCH(NAME##D)(__VA_ARGS__); \
+            else                                            \
+                HWY_STATIC_DISPATCH(NAME##D)(__VA_ARGS__);  \
+        }                                                   \
+    } while (false)
+
 template <class T>
 void run(const char* type, bool dynamic) {
     Pairs<T> p;
@@ -96,19 +112,7 @@ void run(const char* type, bool dynamic) {
     T* o[8];
     for (int k = 0; k < 8; ++k)
         a[k] = p.a.c[k].data(), b[k] = p.b.c[k].data(), o[k] = p.out.c[k].data();
-    const auto dlb = [&] {
-        if constexpr (std::is_same_v<T, float>) {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(DlbF)(a, b, p.t.data(), o, n);
-            else
-                HWY_STATIC_DISPATCH(DlbF)(a, b, p.t.data(), o, n);
-        } else {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(DlbD)(a, b, p.t.data(), o, n);
-            else
-                HWY_STATIC_DISPATCH(DlbD)(a, b, p.t.data(), o, n);
-        }
-    };
+    const auto dlb = [&] { SPIKE_HWY_CALL(Dlb, a, b, p.t.data(), o, n); };
     const double lib =
         median_ns([&] { dq::batch::dlb(p.a.in(), p.b.in(), p.t.data(), p.out.out(), n); });
     const double hw = median_ns(dlb);
@@ -118,33 +122,11 @@ void run(const char* type, bool dynamic) {
         "%-7s dlb: library %.2f ns, highway %s (%s) %.2f ns, max %.1f eps from the library\n", type,
         lib, dynamic ? "dynamic" : "static", target, hw, p.worst_eps());
     MathArgs<T> m;
-    const double ns_sc = median_ns([&] {
-        if constexpr (std::is_same_v<T, float>) {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(SinCosF)(m.x.data(), m.o1.data(), m.o2.data(), n);
-            else
-                HWY_STATIC_DISPATCH(SinCosF)(m.x.data(), m.o1.data(), m.o2.data(), n);
-        } else {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(SinCosD)(m.x.data(), m.o1.data(), m.o2.data(), n);
-            else
-                HWY_STATIC_DISPATCH(SinCosD)(m.x.data(), m.o1.data(), m.o2.data(), n);
-        }
-    });
+    const double ns_sc =
+        median_ns([&] { SPIKE_HWY_CALL(SinCos, m.x.data(), m.o1.data(), m.o2.data(), n); });
     const double sin_u = m.sin_ulps(m.o1), cos_u = m.cos_ulps(m.o2);
-    const double ns_at = median_ns([&] {
-        if constexpr (std::is_same_v<T, float>) {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(AtanF)(m.s.data(), m.w.data(), m.o1.data(), n);
-            else
-                HWY_STATIC_DISPATCH(AtanF)(m.s.data(), m.w.data(), m.o1.data(), n);
-        } else {
-            if (dynamic)
-                HWY_DYNAMIC_DISPATCH(AtanD)(m.s.data(), m.w.data(), m.o1.data(), n);
-            else
-                HWY_STATIC_DISPATCH(AtanD)(m.s.data(), m.w.data(), m.o1.data(), n);
-        }
-    });
+    const double ns_at =
+        median_ns([&] { SPIKE_HWY_CALL(Atan, m.s.data(), m.w.data(), m.o1.data(), n); });
     std::printf(
         "%-7s highway   sin+cos %5.2f ns (sin %.2f, cos %.2f ulp)  atan(s/w) %5.2f ns (%.2f ulp)\n",
         type, ns_sc, sin_u, cos_u, ns_at, m.atan2_ulps(m.o1));
