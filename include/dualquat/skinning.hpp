@@ -210,57 +210,63 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
 // (L = 1: one vertex; L > 1: one vertex per lane of a SIMD pack).
 
 /// The block's influences: bone indices (clamped into the palette, so that with checks off a bad
-/// index reads a wrong bone, never outside the palette), weights, the pivot (the first influence
-/// of the largest weight, docs/math.md §8.1: |b_r| >= max w_j) and the sum of the weights.
-template <std::size_t K, std::size_t L, class T>
+/// index reads a wrong bone, never outside the palette), weights, and, for the kernels that need
+/// them (DQS, not LBS), the pivot (the first influence of the largest weight, docs/math.md §8.1:
+/// |b_r| >= max w_j) and the sum of the weights. A is the lane type: lane l of a value belongs
+/// to vertex i + l.
+template <std::size_t K, std::size_t L, class A>
 struct BlockInfluences {
-    std::size_t bone[K][L];
-    std::size_t pivot_bone[L];
-    T w[K][L];
-    T pivot_w[L];
-    T total[L];
+    std::uint32_t bone[K][L];
+    std::uint32_t pivot_bone[L];
+    A w[K];
+    A pivot_w;
+    A total;
 };
-template <std::size_t K, std::size_t L, class I, class T>
+
+/// The index clamped into the palette (bones - 1 for one beyond it: with checks off a bad index
+/// reads a wrong bone, never outside the palette).
+template <class I>
+[[nodiscard]] DUALQUAT_INLINE std::uint32_t clamp_bone(I index, std::size_t bones) {
+    const auto b = static_cast<std::size_t>(index);
+    DUALQUAT_ASSERT(b < bones,
+                    "batch::skin: a bone index is outside the palette; check the "
+                    "mesh with batch::try_check_influences()");
+    // Fits: b and bones - 1 are at most the largest I, a 32-bit type or narrower.
+    return static_cast<std::uint32_t>(b < bones ? b : bones - 1);
+}
+
+/// One vertex (L = 1). With Pivot, the pivot by integer masks, without a branch: the weights'
+/// order is data, and a mispredicted branch a vertex costs more than the rest of this
+/// bookkeeping (GCC turns a float comparison here into one). For weights >= 0 (the
+/// precondition) the order of their bits with the sign cleared is their order, -0 = +0.
+template <bool Pivot, std::size_t K, class I, class T>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
-                                     BlockInfluences<K, L, T>& v) {
+                                     BlockInfluences<K, 1, T>& v) {
+    const I* idx = element(inf.indices, inf.index_stride, i);
+    const T* w = element(inf.weights, inf.weight_stride, i);
+    using Bits = ::dualquat::detail::simd::bits_t<T>;
+    constexpr Bits magnitude = ~(Bits{1} << (8 * sizeof(T) - 1));
+    std::uint32_t pivot = 0;
+    Bits pivot_bits = 0;
+    T total{};
     DUALQUAT_SKIN_UNROLL
-    for (std::size_t l = 0; l < L; ++l) {
-        const I* idx = element(inf.indices, inf.index_stride, i + l);
-        // cppcheck 2.10 reports w as unread (unreadVariable); it is read as w[j] below.
-        // cppcheck-suppress unreadVariable
-        const T* w = element(inf.weights, inf.weight_stride, i + l);
-        // The pivot by integer masks, without a branch: the weights' order is data, and a
-        // mispredicted branch a vertex costs more than the rest of this bookkeeping (GCC turns a
-        // float comparison here into one). For weights >= 0 (the precondition) the order of
-        // their bits with the sign cleared is their order, -0 = +0.
-        using Bits = ::dualquat::detail::simd::bits_t<T>;
-        constexpr Bits magnitude = ~(Bits{1} << (8 * sizeof(T) - 1));
-        std::size_t pivot = 0;
-        Bits pivot_bits = 0;
-        T total{};
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t j = 0; j < K; ++j) {
-            const auto b = static_cast<std::size_t>(idx[j]);
-            DUALQUAT_ASSERT(b < bones,
-                            "batch::skin: a bone index is outside the palette; check the "
-                            "mesh with batch::try_check_influences()");
-            const std::size_t clamped = b < bones ? b : bones - 1;
-            const T wj = w[j];
-            v.bone[j][l] = clamped;
-            // cppcheck 2.10 reports this store as unread (unreadVariable); v.w is read by the
-            // kernels' blend.
-            // cppcheck-suppress unreadVariable
-            v.w[j][l] = wj;
+    for (std::size_t j = 0; j < K; ++j) {
+        const std::uint32_t b = clamp_bone(idx[j], bones);
+        const T wj = w[j];
+        v.bone[j][0] = b;
+        v.w[j] = wj;
+        if constexpr (Pivot) {
             const Bits wb = __builtin_bit_cast(Bits, wj) & magnitude;
-            const auto larger =
-                std::size_t{0} - static_cast<std::size_t>(j == 0 || wb > pivot_bits);
-            pivot ^= (pivot ^ clamped) & larger;
-            pivot_bits ^= (pivot_bits ^ wb) & static_cast<Bits>(larger);
+            const Bits larger = Bits{0} - static_cast<Bits>(j == 0 || wb > pivot_bits);
+            pivot ^= (pivot ^ b) & static_cast<std::uint32_t>(larger);
+            pivot_bits ^= (pivot_bits ^ wb) & larger;
             total = j == 0 ? wj : total + wj;
         }
-        v.pivot_bone[l] = pivot;
-        v.pivot_w[l] = __builtin_bit_cast(T, pivot_bits);
-        v.total[l] = total;
+    }
+    if constexpr (Pivot) {
+        v.pivot_bone[0] = pivot;
+        v.pivot_w = __builtin_bit_cast(T, pivot_bits);
+        v.total = total;
     }
 }
 
@@ -273,13 +279,12 @@ template <class A>
 
 // ---- values in lanes: lane l of a lane value belongs to vertex i + l. A = T for one vertex.
 
-/// How a block of Lanes<A>::count vertices reads its values: `from(x)` makes an A from an array of
-/// one value per lane, `fetch(p)` the bone p(l) of each lane (a pose or a matrix, component by
-/// component in lanes), `load`/`store` a 3-vector stream's vertices. One vertex: plain copies.
+/// How a block of Lanes<A>::count vertices reads its values: `fetch(p)` the bone p(l) of each lane
+/// (a pose or a matrix, component by component in lanes), `load`/`store` a 3-vector stream's
+/// vertices. One vertex: plain copies.
 template <class A>
 struct Lanes {
     static constexpr std::size_t count = 1;
-    [[nodiscard]] static DUALQUAT_INLINE A from(const A (&x)[1]) noexcept { return x[0]; }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE decltype(auto) fetch(const PtrOf& ptr_of) noexcept {
         if constexpr (std::is_same_v<P, std::array<A, 16>>) {
@@ -399,9 +404,6 @@ template <>
 struct Lanes<lanes::Pack> {
     using A = lanes::Pack;
     static constexpr std::size_t count = lanes::count;
-    [[nodiscard]] static DUALQUAT_INLINE A from(const float (&x)[count]) noexcept {
-        return ::dualquat::detail::simd::load<A>(&x[0]);
-    }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
         using lanes::pack;
@@ -452,6 +454,134 @@ struct Lanes<lanes::Pack> {
                     });
     }
 };
+
+/// Double meshes: one vertex per lane of a register as for float (2 with SSE, 4 with AVX), the
+/// values moved in and out element by element (two to four loads make a register: no
+/// transposition pays for doubles).
+namespace lanes {
+using PackD = simd::Pack<double, bytes, 1>;
+using RegD = simd::reg_t<double, bytes>;
+
+/// Lane l of the result: at(l)[e].
+template <class At, std::size_t... L>
+[[nodiscard]] DUALQUAT_INLINE PackD gather(const At& at, std::size_t e,
+                                           std::index_sequence<L...> /*lanes*/) noexcept {
+    return {{RegD{at(L)[e]...}}};
+}
+}  // namespace lanes
+
+template <>
+struct Lanes<lanes::PackD> {
+    using A = lanes::PackD;
+    static constexpr std::size_t count = lanes::bytes / sizeof(double);
+    template <class At>
+    [[nodiscard]] static DUALQUAT_INLINE A gather(const At& at, std::size_t e) noexcept {
+        return lanes::gather(at, e, std::make_index_sequence<count>{});
+    }
+    template <class P, class PtrOf>
+    [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
+        const auto at = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            return static_cast<const double*>(static_cast<const void*>(ptr_of(l)));
+        };
+        const auto g = [&](std::size_t e) DUALQUAT_LAMBDA_INLINE { return gather(at, e); };
+        if constexpr (std::is_same_v<P, DualQuaternion<double>>) {
+            return DualQuaternion<A>{{g(0), g(1), g(2), g(3)}, {g(4), g(5), g(6), g(7)}};
+        } else if constexpr (std::is_same_v<P, Matrix3x4<double>>) {
+            return Matrix3x4<A>{g(0), g(1), g(2), g(3), g(4),  g(5),
+                                g(6), g(7), g(8), g(9), g(10), g(11)};
+        } else if constexpr (std::is_same_v<P, std::array<double, 16>>) {
+            // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
+            return Matrix3x4<A>{g(0), g(4),  g(8), g(12), g(1),  g(5),
+                                g(9), g(13), g(2), g(6),  g(10), g(14)};
+        } else {
+            static_assert(std::is_same_v<P, Matrix3x3<double>>);
+            return Matrix3x3<A>{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7), g(8)};
+        }
+    }
+    [[nodiscard]] static DUALQUAT_INLINE Vector3<A> load(const Vec3Stream<double>& s,
+                                                         std::size_t i) noexcept {
+        const auto at = [&](std::size_t l)
+                            DUALQUAT_LAMBDA_INLINE { return element(s.data, s.stride, i + l); };
+        return {gather(at, 0), gather(at, 1), gather(at, 2)};
+    }
+    static DUALQUAT_INLINE void store(const Vec3Out<double>& s, std::size_t i,
+                                      const Vector3<A>& x) noexcept {
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t l = 0; l < count; ++l) {
+            double* v = element(s.data, s.stride, i + l);
+            v[0] = x.x.p[0][l];
+            v[1] = x.y.p[0][l];
+            v[2] = x.z.p[0][l];
+        }
+    }
+};
+
+/// The lane type of a block of T vertices.
+template <class T>
+using lane_pack_t = std::conditional_t<std::is_same_v<T, float>, lanes::Pack, lanes::PackD>;
+
+/// A block of vertices in lanes: the indices clamped one by one, the weights moved into lanes (in
+/// float by transpositions of four per vertex where k is 4 or 8), then the pivot in lanes: the
+/// same choice as for one vertex (the first of the largest |w_j|, compared as floating-point
+/// numbers, which for weights >= 0 is the order of their bits), without a branch or a
+/// per-vertex dependency chain.
+template <bool Pivot, std::size_t K, std::size_t L, class I, class T, std::size_t W>
+DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
+                                     BlockInfluences<K, L, lanes::simd::Pack<T, W, 1>>& v) {
+    namespace simd = lanes::simd;
+    using P = simd::Pack<T, W, 1>;
+    const auto weights = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+        return element(inf.weights, inf.weight_stride, i + l);
+    };
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t l = 0; l < L; ++l) {
+        const I* idx = element(inf.indices, inf.index_stride, i + l);
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 0; j < K; ++j) {
+            v.bone[j][l] = clamp_bone(idx[j], bones);
+        }
+    }
+    if constexpr (std::is_same_v<T, float> && K % 4 == 0) {
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 0; j < K; j += 4) {
+            const std::array<lanes::Reg, 4> c = lanes::columns(
+                [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return lanes::load4(weights(l) + j); });
+            DUALQUAT_SKIN_UNROLL
+            for (std::size_t q = 0; q < 4; ++q) {
+                v.w[j + q] = lanes::pack(c[q]);
+            }
+        }
+    } else {
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 0; j < K; ++j) {
+            simd::reg_t<T, W> r{};
+            DUALQUAT_SKIN_UNROLL
+            for (std::size_t l = 0; l < L; ++l) {
+                r[l] = weights(l)[j];
+            }
+            v.w[j] = P{{r}};
+        }
+    }
+    if constexpr (Pivot) {
+        using Bits = simd::reg_bits_t<T, W>;
+        P pivot_w = simd::abs(v.w[0]), total = v.w[0];
+        Bits pivot{};  // the influence, 0..K-1
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 1; j < K; ++j) {
+            const P a = simd::abs(v.w[j]);
+            const auto larger = a > pivot_w;
+            pivot_w = simd::select(larger, a, pivot_w);
+            pivot = (larger.p[0] & static_cast<simd::bits_t<T>>(j)) | (pivot & ~larger.p[0]);
+            total = total + v.w[j];
+        }
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t l = 0; l < L; ++l) {
+            v.pivot_bone[l] = v.bone[pivot[l]][l];
+        }
+        v.pivot_w = pivot_w;
+        v.total = total;
+    }
+}
 #endif
 
 // ---- the per-vertex formulas, written once over the lane type A (one vertex: A = T).
@@ -608,10 +738,10 @@ struct ScaledMap {
 
 /// What each kernel reads of its palette for a block: a bone(j) of every lane's influence j and
 /// the pivot's, fetched in lanes.
-template <class A, std::size_t K, std::size_t L, class T, class P>
+template <class A, std::size_t K, std::size_t L, class P>
 struct BlockBones {
     const P* palette;
-    const BlockInfluences<K, L, T>& v;
+    const BlockInfluences<K, L, A>& v;
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
         return Lanes<A>::template fetch<P>(
             [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.bone[j][l]; });
@@ -624,31 +754,25 @@ struct BlockBones {
 
 /// The blended DQS pose of the block (dq_pose()), from a palette of poses.
 template <class A, std::size_t K, std::size_t L, class T>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> block_pose(const DualQuaternion<T>* palette,
-                                                           const BlockInfluences<K, L, T>& v,
-                                                           const A (&w)[K]) noexcept {
-    const BlockBones<A, K, L, T, DualQuaternion<T>> bones{palette, v};
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> block_pose(
+    const DualQuaternion<T>* palette, const BlockInfluences<K, L, A>& v) noexcept {
+    const BlockBones<A, K, L, DualQuaternion<T>> bones{palette, v};
     return dq_pose<K>([&](std::size_t j)
                           DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
-                      w, bones.pivot(), Lanes<A>::from(v.pivot_w), Lanes<A>::from(v.total));
+                      v.w, bones.pivot(), v.pivot_w, v.total);
 }
 
-/// One block of Lanes<A>::count vertices from vertex i: the influences, the map make(v, w)
-/// returns, the streams through it. An output that aliases its input is read before it is
-/// written.
-template <std::size_t K, class A, class T, class I, class Make>
+/// One block of Lanes<A>::count vertices from vertex i: the influences (with the pivot where
+/// Pivot), the map make(v) returns, the streams through it. An output that aliases its input is
+/// read before it is written.
+template <std::size_t K, bool Pivot, class A, class T, class I, class Make>
 DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>& in,
                                 const SkinOutput<T>& out, std::size_t bones, std::size_t i,
                                 Present has, const Make& make) {
     using L = Lanes<A>;
-    BlockInfluences<K, L::count, T> v{};  // every member is written by load_influences()
-    load_influences(inf, i, bones, v);
-    A w[K];
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 0; j < K; ++j) {
-        w[j] = L::from(v.w[j]);
-    }
-    const auto map = make(v, w);
+    BlockInfluences<K, L::count, A> v;  // load_influences() writes what make() reads
+    load_influences<Pivot>(inf, i, bones, v);
+    const auto map = make(v);
     L::store(out.positions, i, map.point(L::load(in.positions, i)));
     if (has.normals) {
         L::store(out.normals, i, map.normal(L::load(in.normals, i)));
@@ -658,73 +782,69 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     }
 }
 
-/// Every vertex through skin_block(): with Blocks, float meshes a block of lanes::count at a time
-/// (the same formulas in SIMD lanes), the rest one vertex at a time. make is generic over the
-/// lane type.
+/// Every vertex through skin_block(): with Blocks, a block of Lanes<lane_pack_t<T>>::count at a
+/// time (the same formulas in SIMD lanes), the rest one vertex at a time. make is generic over the
+/// lane type; Pivot: it reads the pivot and the sum of the weights.
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
-template <std::size_t K, bool Blocks, class T, class I, class Make>
+template <std::size_t K, bool Blocks, bool Pivot, class T, class I, class Make>
 void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
                std::size_t bones, std::size_t n, const Make& make) {
     const Present has = present(in, out);
     std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
-    if constexpr (Blocks && std::is_same_v<T, float>) {
-        blocks_end = n - n % lanes::count;
-        for (std::size_t i = 0; i < blocks_end; i += lanes::count) {
-            skin_block<K, lanes::Pack>(inf, in, out, bones, i, has, make);
+    if constexpr (Blocks) {
+        using P = lane_pack_t<T>;
+        constexpr std::size_t lanes = Lanes<P>::count;
+        blocks_end = n - n % lanes;
+        for (std::size_t i = 0; i < blocks_end; i += lanes) {
+            skin_block<K, Pivot, P>(inf, in, out, bones, i, has, make);
         }
     }
 #endif
     for (std::size_t i = blocks_end; i < n; ++i) {
-        skin_block<K, T>(inf, in, out, bones, i, has, make);
+        skin_block<K, Pivot, T>(inf, in, out, bones, i, has, make);
     }
 }
-
-/// The lane type of a block's weights (make's second argument, A[K]).
-template <class W>
-using lane_of = std::remove_const_t<std::remove_reference_t<decltype(std::declval<W&>()[0])>>;
 
 template <std::size_t K, class T, class I>
 void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                   const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
                   std::size_t n) {
-    skin_loop<K, true>(inf, in, out, bones, n,
-                       [palette](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-                           using A = lane_of<decltype(w)>;
-                           return DqMap<A>{block_pose(palette, v, w)};
-                       });
+    skin_loop<K, true, true>(
+        inf, in, out, bones, n, [palette](const auto& v) DUALQUAT_LAMBDA_INLINE {
+            return DqMap<std::remove_cv_t<std::remove_reference_t<decltype(v.total)>>>{
+                block_pose(palette, v)};
+        });
 }
 
 /// The block's two-phase map: phase 1, linear, S = sum_j (w_j / W) S_j (where the pivot's
 /// weight is W, one bone, that bone's S_j itself, as for the pose); phase 2, the DLB of the
 /// rigid parts.
 template <class A, std::size_t K, std::size_t L, class T>
-[[nodiscard]] DUALQUAT_INLINE ScaledMap<A> block_scaled(const DualQuaternion<T>* rigid,
-                                                        const Matrix3x3<T>* scale_shear,
-                                                        const BlockInfluences<K, L, T>& v,
-                                                        const A (&w)[K]) noexcept {
-    const BlockBones<A, K, L, T, Matrix3x3<T>> s_of{scale_shear, v};
+[[nodiscard]] DUALQUAT_INLINE ScaledMap<A> block_scaled(
+    const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
+    const BlockInfluences<K, L, A>& v) noexcept {
+    const BlockBones<A, K, L, Matrix3x3<T>> s_of{scale_shear, v};
     Matrix3x3<A> s = matrix_sum<K>(
-        [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, w);
-    const A total = Lanes<A>::from(v.total), pivot_w = Lanes<A>::from(v.pivot_w);
-    const A inv = ::dualquat::detail::simd::value_t<A>(1) / total;
+        [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, v.w);
+    const A inv = T(1) / v.total;
     const Matrix3x3<A>& sp = s_of.pivot();
     DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 9; ++e) {
-        s[e] = select_equal(total, pivot_w, sp[e], inv * s[e]);
+        s[e] = select_equal(v.total, v.pivot_w, sp[e], inv * s[e]);
     }
-    return {s, block_pose(rigid, v, w)};
+    return {s, block_pose(rigid, v)};
 }
 
 template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                          const Influences<I, T>& inf, const SkinInput<T>& in,
                          const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K, true>(inf, in, out, bones, n,
-                       [rigid, scale_shear](const auto& v, const auto& w) DUALQUAT_LAMBDA_INLINE {
-                           return block_scaled(rigid, scale_shear, v, w);
-                       });
+    skin_loop<K, true, true>(inf, in, out, bones, n,
+                             [rigid, scale_shear](const auto& v) DUALQUAT_LAMBDA_INLINE {
+                                 return block_scaled(rigid, scale_shear, v);
+                             });
 }
 
 #if DUALQUAT_SKIN_LANES
@@ -759,24 +879,23 @@ struct ColumnsMap {
 template <std::size_t K, class M>
 [[nodiscard]] DUALQUAT_INLINE lanes::Reg4 blended_row(const M* palette,
                                                       const BlockInfluences<K, 1, float>& v,
-                                                      const float (&w)[K], std::size_t o) noexcept {
-    lanes::Reg4 r = w[0] * lanes::load4(palette[v.bone[0][0]].data() + o);
+                                                      std::size_t o) noexcept {
+    lanes::Reg4 r = v.w[0] * lanes::load4(palette[v.bone[0][0]].data() + o);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        r = r + w[j] * lanes::load4(palette[v.bone[j][0]].data() + o);
+        r = r + v.w[j] * lanes::load4(palette[v.bone[j][0]].data() + o);
     }
     return r;
 }
 template <std::size_t K, class M>
-[[nodiscard]] DUALQUAT_INLINE ColumnsMap lbs_columns(const M* palette,
-                                                     const BlockInfluences<K, 1, float>& v,
-                                                     const float (&w)[K]) noexcept {
+[[nodiscard]] DUALQUAT_INLINE ColumnsMap
+lbs_columns(const M* palette, const BlockInfluences<K, 1, float>& v) noexcept {
     if constexpr (std::is_same_v<M, std::array<float, 16>>) {
-        return {{blended_row(palette, v, w, 0), blended_row(palette, v, w, 4),
-                 blended_row(palette, v, w, 8), blended_row(palette, v, w, 12)}};
+        return {{blended_row(palette, v, 0), blended_row(palette, v, 4), blended_row(palette, v, 8),
+                 blended_row(palette, v, 12)}};
     } else {
-        const lanes::Reg4 r0 = blended_row(palette, v, w, 0), r1 = blended_row(palette, v, w, 4),
-                          r2 = blended_row(palette, v, w, 8);
+        const lanes::Reg4 r0 = blended_row(palette, v, 0), r1 = blended_row(palette, v, 4),
+                          r2 = blended_row(palette, v, 8);
         const std::array<lanes::Reg4, 4> c = lanes::transpose(r0, r1, r2, r2);
         return {{c[0], c[1], c[2], c[3]}};
     }
@@ -785,28 +904,30 @@ template <std::size_t K, class M>
 
 /// The block's LBS map: the blended matrix sum_j w_j M_j (float with SIMD: its columns in one
 /// register, lbs_columns()).
-template <class A, std::size_t K, std::size_t L, class T, class M>
-[[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette, const BlockInfluences<K, L, T>& v,
-                                             const A (&w)[K]) noexcept {
+template <class A, std::size_t K, std::size_t L, class M>
+[[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette,
+                                             const BlockInfluences<K, L, A>& v) noexcept {
 #if DUALQUAT_SKIN_LANES
     if constexpr (std::is_same_v<A, float>) {
-        return lbs_columns(palette, v, w);
+        return lbs_columns(palette, v);
     } else
 #endif
     {
-        const BlockBones<A, K, L, T, M> m_of{palette, v};
+        const BlockBones<A, K, L, M> m_of{palette, v};
         return LbsMap<A>{matrix_sum<K>(
             [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
-            w)};
+            v.w)};
     }
 }
 
 template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K, false>(inf, in, out, bones, n,
-                        [palette](const auto& v, const auto& w)
-                            DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v, w); });
+    // Float runs one vertex at a time with the blended matrix's columns in registers
+    // (lbs_columns()), double in lanes.
+    skin_loop<K, std::is_same_v<T, double>, false>(
+        inf, in, out, bones, n,
+        [palette](const auto& v) DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
