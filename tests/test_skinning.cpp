@@ -286,14 +286,19 @@ TEST_SUITE("skinning") {
         for (std::size_t k : {1u, 4u, 8u}) {
             CAPTURE(k);
             Mesh<T> m = make_mesh<T>(rng, 300, k, pal.size());
+            // One bone, with a weight other than 1 (the blend's normalization would change its
+            // bits); every fifth vertex keeps its blend, so that blocks of lanes mix both kinds.
+            const auto rigid = [](std::size_t i) { return i % 5 != 4; };
             for (std::size_t i = 0; i < m.n; ++i) {
+                if (!rigid(i)) continue;
                 for (std::size_t j = 0; j < k; ++j) m.w[i * k + j] = T(0);
-                m.w[i * k + i % k] = T(1);
+                m.w[i * k + i % k] = T(0.25) + T(0.5) * T(i % 3);
             }
             Packed<T> p(m);
             Out<T> out(m.n);
             db::skin_dq(pal.data(), p.inf, input(m), out.streams(), pal.size(), m.n);
             for (std::size_t i = 0; i < m.n; ++i) {
+                if (!rigid(i) && k > 1) continue;
                 CAPTURE(i);
                 const auto& bone = pal[m.idx[i * k + i % k]];
                 const dq::Vector3<T> x{m.pos[3 * i], m.pos[3 * i + 1], m.pos[3 * i + 2]};

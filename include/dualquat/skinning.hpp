@@ -413,7 +413,10 @@ struct Lanes<lanes::Pack> {
                                     offset);
             });
         };
-        if constexpr (std::is_same_v<P, DualQuaternion<float>>) {
+        if constexpr (std::is_same_v<P, Quaternion<float>>) {
+            const auto r = at(0);
+            return Quaternion<A>{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])};
+        } else if constexpr (std::is_same_v<P, DualQuaternion<float>>) {
             const auto r = at(0), d = at(4);  // (w, x, y, z) of the real and the dual part
             return DualQuaternion<A>{{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])},
                                      {pack(d[0]), pack(d[1]), pack(d[2]), pack(d[3])}};
@@ -484,7 +487,9 @@ struct Lanes<lanes::PackD> {
             return static_cast<const double*>(static_cast<const void*>(ptr_of(l)));
         };
         const auto g = [&](std::size_t e) DUALQUAT_LAMBDA_INLINE { return gather(at, e); };
-        if constexpr (std::is_same_v<P, DualQuaternion<double>>) {
+        if constexpr (std::is_same_v<P, Quaternion<double>>) {
+            return Quaternion<A>{g(0), g(1), g(2), g(3)};
+        } else if constexpr (std::is_same_v<P, DualQuaternion<double>>) {
             return DualQuaternion<A>{{g(0), g(1), g(2), g(3)}, {g(4), g(5), g(6), g(7)}};
         } else if constexpr (std::is_same_v<P, Matrix3x4<double>>) {
             return Matrix3x4<A>{g(0), g(1), g(2), g(3), g(4),  g(5),
@@ -617,21 +622,32 @@ template <class A>
 /// normalize() removes, drops out of both). Where the pivot's weight is the whole sum (every
 /// other weight 0, or below rounding against it) the blend is that bone, and the bone itself is
 /// returned: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
-/// renormalization would change only the bone's own rounding).
-template <std::size_t K, class A, class PoseOf>
+/// renormalization would change only the bone's own rounding). zr: the pivot's real part;
+/// pivot(): the whole pivot, which a block of lanes fetches only where one of its vertices has
+/// one effective bone.
+template <std::size_t K, class A, class PoseOf, class PivotOf>
 [[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_pose(const PoseOf& bone, const A (&w)[K],
-                                                        const DualQuaternion<A>& zp,
-                                                        const A& pivot_w, const A& total) noexcept {
+                                                        const Quaternion<A>& zr,
+                                                        const PivotOf& pivot, const A& pivot_w,
+                                                        const A& total) noexcept {
+    namespace simd = ::dualquat::detail::simd;
     // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
     const DualQuaternion<A>& z0 = bone(0);
-    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zp.real) * w[0]), z0);
+    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zr) * w[0]), z0);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
         const DualQuaternion<A>& z = bone(j);
-        accumulate(b, A(hemisphere_sign(z.real, zp.real) * w[j]), z);
+        accumulate(b, A(hemisphere_sign(z.real, zr) * w[j]), z);
     }
     const A inv = reciprocal_sqrt(b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
                                   b.real.z * b.real.z);
+    if constexpr (!std::is_floating_point_v<A>) {
+        // A block (one vertex: the selects below, without a branch on data).
+        if (!simd::any(simd::mask_and(total <= pivot_w, total >= pivot_w))) {
+            return inv * b;
+        }
+    }
+    const DualQuaternion<A>& zp = pivot();
     const auto pick = [&](const A& one_bone, const A& blended) DUALQUAT_LAMBDA_INLINE {
         return select_equal(total, pivot_w, one_bone, inv * blended);
     };
@@ -750,6 +766,11 @@ struct BlockBones {
         return Lanes<A>::template fetch<P>(
             [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.pivot_bone[l]; });
     }
+    /// The pivot's real part (a palette of poses).
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot_real() const noexcept {
+        return Lanes<A>::template fetch<decltype(P::real)>(
+            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return &palette[v.pivot_bone[l]].real; });
+    }
 };
 
 /// The blended DQS pose of the block (dq_pose()), from a palette of poses.
@@ -759,7 +780,9 @@ template <class A, std::size_t K, std::size_t L, class T>
     const BlockBones<A, K, L, DualQuaternion<T>> bones{palette, v};
     return dq_pose<K>([&](std::size_t j)
                           DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
-                      v.w, bones.pivot(), v.pivot_w, v.total);
+                      v.w, bones.pivot_real(),
+                      [&]() DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.pivot(); },
+                      v.pivot_w, v.total);
 }
 
 /// One block of Lanes<A>::count vertices from vertex i: the influences (with the pivot where
