@@ -967,8 +967,8 @@ inline namespace DUALQUAT_ABI {
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
-/// rounding). Float meshes run 8 vertices at a time in AVX lanes (4 in SSE lanes), the same
-/// formula.
+/// rounding). Meshes run 8 float or 4 double vertices at a time in AVX lanes (4 or 2 in SSE
+/// lanes), the same formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
