@@ -350,8 +350,11 @@ struct Pack {
     friend DUALQUAT_INLINE Pack operator/(const Pack& a, const Pack& b) noexcept {
         return map2<Pack>(Div{}, a, b, Seq{});
     }
+    /// The sign flipped, as the scalar -x (0 - x would make -(+0) = +0, not -0).
     friend DUALQUAT_INLINE Pack operator-(const Pack& a) noexcept {
-        return map2<Pack>(Sub{}, Pack{}, a, Seq{});
+        Pack r{};
+        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE { r.p[i] = -a.p[i]; });
+        return r;
     }
     friend DUALQUAT_INLINE Pack operator+(const Pack& a, T b) noexcept { return a + broadcast(b); }
     friend DUALQUAT_INLINE Pack operator-(const Pack& a, T b) noexcept { return a - broadcast(b); }
