@@ -793,7 +793,9 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
                                 const SkinOutput<T>& out, std::size_t bones, std::size_t i,
                                 Present has, const Make& make) {
     using L = Lanes<A>;
-    BlockInfluences<K, L::count, A> v;  // load_influences() writes what make() reads
+    // load_influences() writes every member that make() reads; value-initialized here, the block
+    // would first be zeroed by stores that the compiler does not remove.
+    BlockInfluences<K, L::count, A> v;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     load_influences<Pivot>(inf, i, bones, v);
     const auto map = make(v);
     L::store(out.positions, i, map.point(L::load(in.positions, i)));
