@@ -100,6 +100,11 @@ std::string binary_isa() {
 #if defined(__FMA__)
     isa += " + FMA";
 #endif
+#if DUALQUAT_DISPATCH
+    // batch::registers(): what the screw kernels dispatch to on this CPU.
+    isa += std::string("; its batch screw kernels run ") + dualquat::batch::registers() +
+           " registers (runtime dispatch)";
+#endif
     return isa;
 }
 

@@ -77,6 +77,17 @@ _dq_add_test_executable(dualquat_tests_nosimd
 target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS DUALQUAT_NO_SIMD)
 doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
 
+# ---- the runtime dispatch (DUALQUAT_DISPATCH: GCC, x86-64, optimizing): the batch suite built
+# with -O2, where the pair kernels run AVX-512 or AVX2 registers on a CPU that has them; its
+# batch = scalar tests then hold them to the bits of the scalar functions (baseline code).
+# In every preset (under -ffast-math the build does not dispatch: the tests still run).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  _dq_add_test_executable(dualquat_tests_dispatch test_batch.cpp test_dispatch.cpp)
+  target_compile_definitions(dualquat_tests_dispatch PRIVATE DUALQUAT_ASSERT_THROWS)
+  target_compile_options(dualquat_tests_dispatch PRIVATE -O2)
+  doctest_discover_tests(dualquat_tests_dispatch TEST_PREFIX "dispatch." PROPERTIES LABELS unit)
+endif()
+
 # ---- header self-containment: each header under include/ must compile on its own.
 # Built as part of `all`, so a non-self-contained header breaks the build (not a test).
 # GLM adapter headers (glm.hpp, anything with "glm" in its path) get dualquat::glm,

@@ -28,6 +28,7 @@
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
 
+#include "support/batch_ops.hpp"
 #include "support/reference_cases.hpp"
 #include "support/test_support.hpp"
 
@@ -367,50 +368,12 @@ private:
     E* p_ = nullptr;
 };
 
-// The four interpolators and normalize behind one signature (beta for kenlerp only).
-enum class Op { sclerp, seplerp, dlb, kenlerp };
-const Op all_ops[] = {Op::sclerp, Op::seplerp, Op::dlb, Op::kenlerp};
-const char* op_name(Op op) {
-    switch (op) {
-        case Op::sclerp:
-            return "sclerp";
-        case Op::seplerp:
-            return "seplerp";
-        case Op::dlb:
-            return "dlb";
-        case Op::kenlerp:
-            return "kenlerp";
-    }
-    return "?";
-}
-template <class T>
-DQ<T> scalar_op(Op op, const DQ<T>& a, const DQ<T>& b, T t, T beta) {
-    switch (op) {
-        case Op::sclerp:
-            return dq::sclerp(a, b, t);
-        case Op::seplerp:
-            return dq::seplerp(a, b, t);
-        case Op::dlb:
-            return dq::dlb(a, b, t);
-        case Op::kenlerp:
-            return dq::kenlerp(a, b, t, beta);
-    }
-    return {};
-}
-/// The public batch function for op; `t` a pointer (t per element) or a value (one t).
-template <class T, class TArg>
-void batch_op(Op op, const DQ<T>* a, const DQ<T>* b, TArg t, T beta, DQ<T>* out, std::size_t n) {
-    switch (op) {
-        case Op::sclerp:
-            return dq::batch::sclerp(a, b, t, out, n);
-        case Op::seplerp:
-            return dq::batch::seplerp(a, b, t, out, n);
-        case Op::dlb:
-            return dq::batch::dlb(a, b, t, out, n);
-        case Op::kenlerp:
-            return dq::batch::kenlerp(a, b, t, beta, out, n);
-    }
-}
+using dualquat_test::all_ops;
+using dualquat_test::batch_op;
+using dualquat_test::Op;
+using dualquat_test::op_name;
+using dualquat_test::scalar_op;
+
 /// Component arrays of a pose array (and back).
 template <class T>
 struct SoA {

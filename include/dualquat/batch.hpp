@@ -347,10 +347,12 @@ DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V&
 }
 
 /// out[i] = op(a[i], b[i], t[i]) (PerElement) or op(a[i], b[i], *t): whole packs, then the
-/// remainder padded with identities (t = 0) through the same code.
+/// remainder padded with identities (t = 0) through the same code. Inlined into pair_loop() and
+/// the dispatch target (pair_loop_avx512()), which compile it for their
+/// registers.
 template <class V, bool PerElement, class Op, class In, class Out>
-void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t, const Out& out,
-               std::size_t n) {
+DUALQUAT_INLINE void pair_loop_body(const Op& op, const In& a, const In& b,
+                                    const simd::value_t<V>* t, const Out& out, std::size_t n) {
     using T = simd::value_t<V>;
     constexpr std::size_t N = simd::lane_traits<V>::size;
     if (n == 0) return;
@@ -387,6 +389,50 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
         for (std::size_t j = 0; j < rem; ++j) out.set(i + j, po[j]);
     }
 }
+template <class V, bool PerElement, class Op, class In, class Out>
+void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t, const Out& out,
+               std::size_t n) {
+    pair_loop_body<V, PerElement>(op, a, b, t, out, n);
+}
+
+#if DUALQUAT_DISPATCH
+// The dispatch target: pair_loop_body() for AVX-512's registers (32 of them: two interleaved for
+// the screw kernels, as at -mavx512f), in a function compiled for that instruction set, without
+// contraction (the baseline's bits), run by dispatched_pair_loop() where the CPU has it. Only
+// this function and what it inlines contain wider instructions (tests/abi checks that nothing
+// else reachable from baseline code does). Not AVX2: on the one CPU measured (AMD Zen 5) its
+// packs ran pose arrays slower than SSE2 does (docs/performance.md).
+/// @cond INTERNAL
+#define DUALQUAT_TARGET_AVX512 \
+    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
+/// @endcond
+template <bool PerElement, class Op, class In, class Out, class T>
+DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, const In& a,
+                                                               const In& b, const T* t,
+                                                               const Out& out, std::size_t n) {
+    using V = std::conditional_t<Op::screw, simd::Pack<T, 64, 2>, simd::Pack<T, 64, 1>>;
+    pair_loop_body<V, PerElement>(op, a, b, t, out, n);
+}
+/// Whether this CPU has the dispatch target (its features as libgcc read them at start-up).
+[[nodiscard]] inline bool cpu_has_avx512() noexcept {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+}
+/// The dispatch target run, where the CPU has it and the kernel gains from it; false otherwise
+/// (the caller runs its own loop). DLB on pose arrays stays on the baseline: beyond the cache it
+/// is bound by memory, and there the wide loop was measured slower (docs/performance.md).
+template <bool PerElement, class Op, class In, class Out, class T>
+bool dispatched_pair_loop(const Op& op, const In& a, const In& b, const T* t, const Out& out,
+                          std::size_t n) {
+    if constexpr (Op::screw || !In::interleaved) {
+        if (cpu_has_avx512()) {
+            pair_loop_avx512<PerElement>(op, a, b, t, out, n);
+            return true;
+        }
+    }
+    return false;
+}
+#endif
 
 #if DUALQUAT_SIMD
 /// The interpolators with a power where a register holds two elements (double without AVX):
@@ -472,6 +518,11 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
                     (std::string(name) + ": null pointer").c_str());
     DUALQUAT_ASSERT(all_unit_in(a, n) && all_unit_in(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
+#if DUALQUAT_DISPATCH
+    if (dispatched_pair_loop<PerElement>(op, a, b, t, out, n)) {
+        return;
+    }
+#endif
 #if DUALQUAT_SIMD
     // Two lanes a register (double below AVX) and poses in memory one after the other: the
     // transposition into packs would cost what the two lanes save, so the screw interpolators
@@ -600,6 +651,26 @@ struct PosesAt {
 
 namespace batch {
 inline namespace DUALQUAT_ABI {
+
+/// @brief The registers the screw kernels (sclerp, seplerp, kenlerp; dlb on component arrays)
+/// of this translation unit's configuration run on this CPU: "avx512" where they dispatch at run
+/// time (DUALQUAT_DISPATCH, config.hpp) and the CPU has AVX-512, else the compile-time
+/// instruction set's: "avx512", "avx", "sse2", or "scalar" (no vector registers). For logs and
+/// bug reports.
+[[nodiscard]] inline const char* registers() noexcept {
+#if DUALQUAT_DISPATCH
+    if (::dualquat::detail::cpu_has_avx512()) {
+        return "avx512";
+    }
+#endif
+#if DUALQUAT_SIMD
+    return ::dualquat::detail::simd::register_bytes == 64   ? "avx512"
+           : ::dualquat::detail::simd::register_bytes == 32 ? "avx"
+                                                            : "sse2";
+#else
+    return "scalar";
+#endif
+}
 
 /// @brief out[i] = sclerp(a[i], b[i], t[i]) for i < n (interpolation.hpp), vectorized.
 /// @pre a[i], b[i] unit; the arrays valid for n elements; out == a, out == b or no overlap.

@@ -64,6 +64,30 @@
 #define DUALQUAT_SIMD 0
 #endif
 
+/// @def DUALQUAT_DISPATCH
+/// @brief 1 where the batch kernels choose their registers at run time (not to be defined by
+/// users): a build for an older instruction set (the SSE2 of plain -O2) runs `batch::sclerp`,
+/// `seplerp` and `kenlerp`, and `dlb` on component arrays, with AVX-512 registers on a CPU that
+/// has them: the same formulas compiled a second time inside a function with a target
+/// attribute, without contraction into fused multiply-adds, so that the results are the
+/// baseline's bits. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`: only then are the
+/// kernels inlined into that function), without -ffast-math, below -mavx512f. Define
+/// DUALQUAT_NO_DISPATCH (before the first include) to keep the compile-time instruction set
+/// only. Clang builds do not dispatch (it has no per-function way to turn contraction off).
+///
+/// With it, including the library turns GCC's -Wpsabi off for the rest of the translation unit:
+/// the kernels' helpers return the dispatch target's wide registers by value, always inlined
+/// (none is passed in a call), and GCC warns about their calling convention at the end of the
+/// translation unit, where only a pragma still in effect silences it.
+#if DUALQUAT_SIMD && !defined(DUALQUAT_NO_DISPATCH) && !defined(__clang__) &&  \
+    defined(__x86_64__) && defined(__OPTIMIZE__) && !defined(__FAST_MATH__) && \
+    !defined(__AVX512F__)
+#define DUALQUAT_DISPATCH 1
+#pragma GCC diagnostic ignored "-Wpsabi"
+#else
+#define DUALQUAT_DISPATCH 0
+#endif
+
 /// @cond INTERNAL
 // The instruction set the code is compiled for, as one token.
 #if defined(__AVX512F__)
@@ -83,7 +107,9 @@
 #else
 #define DUALQUAT_ABI_ISA generic
 #endif
-#if DUALQUAT_SIMD
+#if DUALQUAT_DISPATCH
+#define DUALQUAT_ABI_REGS dispatch
+#elif DUALQUAT_SIMD
 #define DUALQUAT_ABI_REGS simd
 #else
 #define DUALQUAT_ABI_REGS plain
@@ -99,7 +125,8 @@
 /// @endcond
 /// @def DUALQUAT_ABI
 /// @brief The inline namespace of every function of the library, named from the configuration
-/// (e.g. `dualquat::abi_simd_avx2fma_abort_ieee::sclerp<float>`): the registers, the
+/// (e.g. `dualquat::abi_simd_avx2fma_abort_ieee::sclerp<float>`): the registers (`dispatch`
+/// where DUALQUAT_DISPATCH is 1), the
 /// instruction set, the assertion mode and -ffast-math. Translation units built with different
 /// flags or macros (a module with -mavx2, one with DUALQUAT_NO_SIMD) keep their own copies
 /// instead of the linker merging them into one, which could run AVX2 code from a file compiled
@@ -304,7 +331,7 @@ struct ScalarArg {
     template <class S, std::enable_if_t<(std::is_arithmetic_v<S> && !std::is_same_v<S, bool>) ||
                                             std::is_same_v<S, T>,
                                         int> = 0>
-    DUALQUAT_MEMBER constexpr ScalarArg(S s) noexcept  // NOLINT(google-explicit-constructor)
+    DUALQUAT_MEMBER constexpr ScalarArg(const S& s) noexcept  // NOLINT(google-explicit-constructor)
         : value(static_cast<T>(s)) {}
     // NOLINTNEXTLINE(google-explicit-constructor): the point
     DUALQUAT_MEMBER constexpr operator T() const noexcept { return value; }

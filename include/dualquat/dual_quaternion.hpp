@@ -108,13 +108,13 @@ template <class T>
 /// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(
-    scalar_t<T> s, const DualQuaternion<T>& a) noexcept {
+    const scalar_t<T>& s, const DualQuaternion<T>& a) noexcept {
     return {s * a.real, s * a.dual};
 }
 /// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr DualQuaternion<T> operator*(const DualQuaternion<T>& a,
-                                                                    scalar_t<T> s) noexcept {
+                                                                    const scalar_t<T>& s) noexcept {
     return s * a;
 }
 
@@ -241,14 +241,14 @@ struct Normalized {
 /// The projection of normalize(), docs/math.md §2: r / |r|, (d - r (r.d) / |r|^2) / |r|: one
 /// square root and two divisions, independent of each other.
 template <class Q>
-[[nodiscard]] DUALQUAT_INLINE Normalized<Q> normalize_kernel(const Q& r, Q d) noexcept {
+[[nodiscard]] DUALQUAT_INLINE Normalized<Q> normalize_kernel(const Q& r, const Q& d_in) noexcept {
     using S = shape_scalar_t<Q>;
     using L = shape_lanes_t<Q>;
     using T = simd::value_t<L>;
     const S n2 = dot4(r, r);
     const S inv = from_lanes<Q>(simd::splat<L>(T(1))) / shape_sqrt(n2);
-    const S k = dot4(r, d) / n2;  // the component of d along r, removed
-    d = d - k * r;
+    const S k = dot4(r, d_in) / n2;  // the component of d along r, removed
+    Q d = d_in - k * r;
     // Removing a large component (|k| >> |d - k r|: far inputs blended by DLB into a result near
     // the origin, data with a dual part mostly along r) leaves about eps |k| |r| of it. Below
     // |k| = 64 that is within is_unit()'s tolerance; above, a second pass takes it to

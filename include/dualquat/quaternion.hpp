@@ -161,7 +161,7 @@ template <class T>
 }
 /// Componentwise product with a scalar.
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(scalar_t<T> s,
+[[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const scalar_t<T>& s,
                                                                 const Quaternion<T>& a) noexcept {
     const T k = s;
     return {k * a.w, k * a.x, k * a.y, k * a.z};
@@ -169,7 +169,7 @@ template <class T>
 /// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const Quaternion<T>& a,
-                                                                scalar_t<T> s) noexcept {
+                                                                const scalar_t<T>& s) noexcept {
     return s * a;
 }
 

@@ -43,20 +43,20 @@ template <class T>
 }
 /// Componentwise product with a scalar.
 template <class T>
-[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(scalar_t<T> s,
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(const scalar_t<T>& s,
                                                              const Vector3<T>& a) noexcept {
     return {s * a.x, s * a.y, s * a.z};
 }
 /// Componentwise product with a scalar.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator*(const Vector3<T>& a,
-                                                             scalar_t<T> s) noexcept {
+                                                             const scalar_t<T>& s) noexcept {
     return s * a;
 }
 /// Division by a scalar: IEEE semantics (s = 0 gives infinities or NaN, never a trap).
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> operator/(const Vector3<T>& a,
-                                                             scalar_t<T> s) noexcept {
+                                                             const scalar_t<T>& s) noexcept {
     return {a.x / s, a.y / s, a.z / s};
 }
 

@@ -10,12 +10,20 @@ baseline code calls it.
 The standard library's own inline templates (std::vector<double>'s members, std::upper_bound)
 are not followed: every program that compiles them in files with different instruction sets
 shares one copy of each, whatever library it uses, and no header can give them other names.
-They are counted and listed apart (a note, not a failure)."""
+They are counted and listed apart (a note, not a failure).
+
+With --dispatch (the program built optimizing, where GCC builds dispatch at run time,
+DUALQUAT_DISPATCH): the dispatch target (the library's pair_loop_avx512, called only after
+the CPU check) is the allowed exception; they are not followed, and the
+check fails if none is reachable (the dispatch would be gone)."""
 import re
 import subprocess
 import sys
 
-exe = sys.argv[1]
+args = [a for a in sys.argv[1:] if a != "--dispatch"]
+dispatch = "--dispatch" in sys.argv[1:]
+exe = args[0]
+dispatch_targets = set()
 out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", "-C", exe], check=True,
                      capture_output=True, text=True).stdout
 func = None
@@ -58,6 +66,9 @@ while stack:
     if qualified_name(f).startswith(("std::", "__gnu_cxx::")):
         std_seen.add(f)
         continue
+    if dispatch and re.search(r"::pair_loop_avx512<", qualified_name(f) + "<"):
+        dispatch_targets.add(f)
+        continue
     for ins in funcs[f]:
         parts = ins.split()
         mnemonic = parts[0] if parts else ""
@@ -72,6 +83,11 @@ print(f"{len(roots)} baseline entry points, {len(seen)} functions reachable from
 if len(roots) < 5:
     print("FAILED: the baseline entry points are missing")
     sys.exit(1)
+if dispatch:
+    print(f"{len(dispatch_targets)} dispatch targets reached, not followed")
+    if not dispatch_targets:
+        print("FAILED: no dispatch target reachable from the baseline code")
+        sys.exit(1)
 for b in bad[:20]:
     print("FAILED, AVX instruction reachable from baseline code:", b)
 sys.exit(1 if bad else 0)

@@ -83,7 +83,7 @@ struct FastMath<float> {
 /// Sector 0 keeps y = s / w: tiny angles keep their relative accuracy. NaN in gives NaN out;
 /// s = w = 0 gives NaN (std::atan2 gives 0).
 template <class V>
-[[nodiscard]] DUALQUAT_INLINE V atan2_first_quadrant(V s, V w) noexcept {
+[[nodiscard]] DUALQUAT_INLINE V atan2_first_quadrant(const V& s, const V& w) noexcept {
     using F = FastMath<simd::value_t<V>>;
     const V f1 = simd::flag<V>(s > F::tan_pi_8 * w);   // k >= 1
     const V f2 = simd::flag<V>(s > F::tan_3pi_8 * w);  // k == 2
@@ -117,7 +117,7 @@ struct SinCos {
 /// Lanes beyond the limit, or NaN, are flagged in `outside` (their values are meaningless, not
 /// undefined): sincos() below takes <cmath> there, the batch kernels the scalar function.
 template <class V>
-[[nodiscard]] DUALQUAT_INLINE SinCos<V> sincos_reduced(V x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE SinCos<V> sincos_reduced(const V& x) noexcept {
 #if defined(__clang__)
 #pragma clang fp reassociate(off)  // -ffast-math: the three-part reduction must stay as written
 #endif
@@ -157,7 +157,7 @@ template <class V>
 /// sin(x) and cos(x): sincos_reduced; for one value, <cmath> beyond its limit or for NaN (and
 /// `outside` false); for a pack, the lanes beyond it stay flagged for the caller.
 template <class V>
-[[nodiscard]] DUALQUAT_INLINE SinCos<V> sincos(V x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE SinCos<V> sincos(const V& x) noexcept {
     SinCos<V> r = sincos_reduced(x);
     if constexpr (std::is_floating_point_v<V>) {
         if (r.outside) {

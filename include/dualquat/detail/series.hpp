@@ -71,7 +71,8 @@ struct PowerScalars {
 /// Both sides of each threshold are formed and selected; the series only where a lane needs them
 /// (for one value: a branch).
 template <bool WithDual, class V>
-[[nodiscard]] DUALQUAT_INLINE PowerScalars<V> power_scalars(V s, V w, V wd, V tau) noexcept {
+[[nodiscard]] DUALQUAT_INLINE PowerScalars<V> power_scalars(const V& s, const V& w, const V& wd,
+                                                            const V& tau) noexcept {
     using T = simd::value_t<V>;
     using simd::select;
     const V phi = atan2_first_quadrant(s, w);
@@ -157,8 +158,9 @@ struct DividedSincSeries {
 /// @param sin_tp sin(tau phi), from power_scalars
 /// @param cos_tp cos(tau phi), from power_scalars
 template <class V>
-[[nodiscard]] DUALQUAT_INLINE BulgeScalars<V> bulge_scalars(V phi, V s, V tau, V sin_tp,
-                                                            V cos_tp) noexcept {
+[[nodiscard]] DUALQUAT_INLINE BulgeScalars<V> bulge_scalars(const V& phi, const V& s, const V& tau,
+                                                            const V& sin_tp,
+                                                            const V& cos_tp) noexcept {
     using T = simd::value_t<V>;
     using simd::select;
     const V one = simd::splat<V>(T(1));

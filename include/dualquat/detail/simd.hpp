@@ -168,6 +168,38 @@ using reg_t = typename RegType<T, W>::type;
 template <class T, std::size_t W>
 using reg_bits_t = typename RegType<T, W>::bits;
 
+/// The widest register of the compile-time target. Registers wider than it occur only in a
+/// function with a wider target attribute (batch.hpp's runtime dispatch): the helpers below that
+/// need an instruction of a given width take them in halves there, and move them through
+/// may_alias vector types (a memcpy of them goes through the stack in such functions).
+#if defined(__AVX512F__)
+inline constexpr std::size_t target_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t target_bytes = 32;
+#else
+inline constexpr std::size_t target_bytes = 16;
+#endif
+
+/// The half of x from element Off on (I = 0 .. half - 1), and two halves joined.
+template <std::size_t Off, class R, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE auto reg_half(const R& x,
+                                            std::index_sequence<I...> /*half*/) noexcept {
+    return __builtin_shufflevector(x, x, static_cast<int>(Off + I)...);
+}
+template <class H, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE auto reg_join(const H& lo, const H& hi,
+                                            std::index_sequence<I...> /*all*/) noexcept {
+    return __builtin_shufflevector(lo, hi, static_cast<int>(I)...);
+}
+/// f applied to each half of x (a register wider than the target's).
+template <class R, class F>
+[[nodiscard]] DUALQUAT_INLINE R reg_by_halves(const R& x, const F& f) noexcept {
+    constexpr std::size_t n = sizeof(R) / sizeof(x[0]);
+    const auto lo = f(reg_half<0>(x, std::make_index_sequence<n / 2>{}));
+    const auto hi = f(reg_half<n / 2>(x, std::make_index_sequence<n / 2>{}));
+    return reg_join(lo, hi, std::make_index_sequence<n>{});
+}
+
 /// x in every lane of a register (an initializer list: R{} + x would add 0 at run time, as
 /// x + 0 is not x for x = -0).
 template <class R, class T, std::size_t... I>
@@ -181,7 +213,7 @@ template <class R, class T>
 
 /// sqrt in every lane (the compilers' own x86 builtins: no errno branch, no intrinsics header).
 template <class R>
-[[nodiscard]] DUALQUAT_INLINE R reg_sqrt(R x) noexcept {
+[[nodiscard]] DUALQUAT_INLINE R reg_sqrt(const R& x) noexcept {
     constexpr bool is_float = std::is_same_v<std::remove_reference_t<decltype(x[0])>, float>;
     if constexpr (sizeof(R) == 16) {
         if constexpr (is_float) {
@@ -210,14 +242,13 @@ template <class R>
         }
 #endif
     } else {
-        static_assert(sizeof(R) == 16, "a register wider than the target's: enable it with -m");
-        return x;
+        return reg_by_halves(x, [](const auto& h) DUALQUAT_LAMBDA_INLINE { return reg_sqrt(h); });
     }
 }
 
 /// Whether any lane of a mask register is set.
 template <class M>
-[[nodiscard]] DUALQUAT_INLINE bool reg_any(M m) noexcept {
+[[nodiscard]] DUALQUAT_INLINE bool reg_any(const M& m) noexcept {
     if constexpr (sizeof(M) == 16) {
         using C __attribute__((vector_size(16))) = char;
         return __builtin_ia32_pmovmskb128(__builtin_bit_cast(C, m)) != 0;
@@ -233,13 +264,16 @@ template <class M>
         return _mm512_test_epi32_mask(b, b) != 0;
 #endif
     } else {
-        static_assert(sizeof(M) == 16, "a register wider than the target's: enable it with -m");
-        return false;
+        constexpr std::size_t n = sizeof(M) / sizeof(m[0]);
+        return reg_any(reg_half<0>(m, std::make_index_sequence<n / 2>{}) |
+                       reg_half<n / 2>(m, std::make_index_sequence<n / 2>{}));
     }
 }
 
 template <class R>
 DUALQUAT_INLINE void reg_opaque(R& x) noexcept {
+    // GCC checks the constraint where the function is inlined: in a wider target's function a
+    // wider register is one register. (Clang checks it here; its builds do not dispatch.)
     if constexpr (sizeof(R) == 64) {
         __asm__("" : "+v"(x));
     } else {
@@ -281,7 +315,7 @@ struct Div {
 };
 /// A comparison's mask (signed lanes) as the unsigned bits of reg_bits_t.
 template <class M>
-[[nodiscard]] DUALQUAT_INLINE auto as_bits(M m) noexcept {
+[[nodiscard]] DUALQUAT_INLINE auto as_bits(const M& m) noexcept {
     using E = std::make_unsigned_t<std::remove_reference_t<decltype(m[0])>>;
     using U __attribute__((vector_size(sizeof(M)))) = E;
     return __builtin_bit_cast(U, m);
@@ -512,13 +546,29 @@ DUALQUAT_INLINE void apply_quadrant(const PackMask<T, W, K>& q, Pack<T, W, K>& s
 /// Lanes from memory (any alignment) and back.
 template <class P>
 [[nodiscard]] DUALQUAT_INLINE P load(const typename P::value_type* p) noexcept {
+    using T = typename P::value_type;
+    constexpr std::size_t W = sizeof(typename P::R);
     P r{};
-    std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
+    if constexpr (W > target_bytes) {  // see target_bytes
+        using U __attribute__((vector_size(W), aligned(alignof(T)), may_alias)) = T;
+        each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+            r.p[i] = *static_cast<const U*>(static_cast<const void*>(p + i * P::lanes_per_reg));
+        });
+    } else {
+        std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
+    }
     return r;
 }
 template <class T, std::size_t W, std::size_t K>
 DUALQUAT_INLINE void store(T* p, const Pack<T, W, K>& v) noexcept {
-    std::memcpy(p, static_cast<const void*>(v.p), sizeof v.p);
+    if constexpr (W > target_bytes) {
+        using U __attribute__((vector_size(W), aligned(alignof(T)), may_alias)) = T;
+        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+            *static_cast<U*>(static_cast<void*>(p + i * (W / sizeof(T)))) = v.p[i];
+        });
+    } else {
+        std::memcpy(p, static_cast<const void*>(v.p), sizeof v.p);
+    }
 }
 
 // ---- elements of C components stored one after the other (AoS) <-> one pack per component --
@@ -568,12 +618,13 @@ constexpr auto make(std::index_sequence<J...>) noexcept {
 }
 
 template <class R, int... I>
-[[nodiscard]] DUALQUAT_INLINE R apply(R a, R b, std::integer_sequence<int, I...>) noexcept {
+[[nodiscard]] DUALQUAT_INLINE R apply(const R& a, const R& b,
+                                      std::integer_sequence<int, I...>) noexcept {
     return __builtin_shufflevector(a, b, I...);
 }
 
 template <Kind K, int Arg = 0, class R>
-[[nodiscard]] DUALQUAT_INLINE R two(R a, R b) noexcept {
+[[nodiscard]] DUALQUAT_INLINE R two(const R& a, const R& b) noexcept {
     constexpr int n = static_cast<int>(sizeof(R) / sizeof(a[0]));
     return apply(a, b, make<K, n, Arg>(std::make_index_sequence<static_cast<std::size_t>(n)>{}));
 }
@@ -630,13 +681,25 @@ template <int I0, int I1, int I2, int I3, class T, std::size_t K>
 /// one, a perfect shuffle (zip) left by one.
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
-    R r{};
-    std::memcpy(&r, p, sizeof r);
-    return r;
+    if constexpr (sizeof(R) > target_bytes) {
+        using E = std::remove_reference_t<decltype(R{}[0])>;
+        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
+        return *static_cast<const U*>(static_cast<const void*>(p));
+    } else {
+        R r{};
+        std::memcpy(&r, p, sizeof r);
+        return r;
+    }
 }
 template <class R>
 DUALQUAT_INLINE void reg_store(unsigned char* p, const R& r) noexcept {
-    std::memcpy(p, &r, sizeof r);
+    if constexpr (sizeof(R) > target_bytes) {
+        using E = std::remove_reference_t<decltype(R{}[0])>;
+        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
+        *static_cast<U*>(static_cast<void*>(p)) = r;
+    } else {
+        std::memcpy(p, &r, sizeof r);
+    }
 }
 
 /// N = W / sizeof(T) elements of 8 components (dual quaternions) stored one after the other at
@@ -664,8 +727,10 @@ DUALQUAT_INLINE void reg_load_aos8(const unsigned char* p, R& v0, R& v1, R& v2, 
     }
 }
 template <class R>
-DUALQUAT_INLINE void reg_store_aos8(unsigned char* p, R v0, R v1, R v2, R v3, R v4, R v5, R v6,
-                                    R v7) noexcept {
+DUALQUAT_INLINE void reg_store_aos8(unsigned char* p, const R& c0, const R& c1, const R& c2,
+                                    const R& c3, const R& c4, const R& c5, const R& c6,
+                                    const R& c7) noexcept {
+    R v0 = c0, v1 = c1, v2 = c2, v3 = c3, v4 = c4, v5 = c5, v6 = c6, v7 = c7;
     constexpr std::size_t N = sizeof(R) / sizeof(v0[0]);
     constexpr std::size_t B = sizeof(R);
     if constexpr (N <= 8) {  // the inverse rotation
@@ -693,7 +758,7 @@ DUALQUAT_INLINE void reg_load_aos3(const unsigned char* p, R& x, R& y, R& z) noe
     z = shuffle::two<gather3_c, 2>(shuffle::two<gather3_ab, 2>(v0, v1), v2);
 }
 template <class R>
-DUALQUAT_INLINE void reg_store_aos3(unsigned char* p, R x, R y, R z) noexcept {
+DUALQUAT_INLINE void reg_store_aos3(unsigned char* p, const R& x, const R& y, const R& z) noexcept {
     using shuffle::scatter3_ab;
     using shuffle::scatter3_c;
     constexpr std::size_t B = sizeof(R);
