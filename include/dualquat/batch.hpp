@@ -348,8 +348,7 @@ DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V&
 
 /// out[i] = op(a[i], b[i], t[i]) (PerElement) or op(a[i], b[i], *t): whole packs, then the
 /// remainder padded with identities (t = 0) through the same code. Inlined into pair_loop() and
-/// the dispatch target (pair_loop_avx512()), which compile it for their
-/// registers.
+/// into the dispatch target (pair_loop_avx512()), each compiling it for its own registers.
 template <class V, bool PerElement, class Op, class In, class Out>
 DUALQUAT_INLINE void pair_loop_body(const Op& op, const In& a, const In& b,
                                     const simd::value_t<V>* t, const Out& out, std::size_t n) {

@@ -42,7 +42,9 @@ endforeach()
 # The runtime dispatch (DUALQUAT_DISPATCH: GCC, optimizing): the same program at -O2, where the
 # baseline files' batch kernels reach AVX-512 and AVX2 code, but only through the dispatch
 # targets, which run after the CPU check; check_isa.py --dispatch allows those and nothing else.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+# Not under the sanitizers (slow to build optimized, and their checks are the other programs').
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
+   NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(dualquat_abi_dispatch main.cpp tu_plain.cpp tu_default.cpp tu_avx2.cpp)
   target_link_libraries(dualquat_abi_dispatch PRIVATE dualquat::dualquat)
   target_compile_options(dualquat_abi_dispatch PRIVATE -O2)
