@@ -214,7 +214,8 @@ template <class R, class T>
 /// sqrt in every lane (the compilers' own x86 builtins: no errno branch, no intrinsics header).
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE R reg_sqrt(const R& x) noexcept {
-    constexpr bool is_float = std::is_same_v<std::remove_reference_t<decltype(x[0])>, float>;
+    constexpr bool is_float =
+        std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(x[0])>>, float>;
     if constexpr (sizeof(R) == 16) {
         if constexpr (is_float) {
             return __builtin_ia32_sqrtps(x);
@@ -316,7 +317,7 @@ struct Div {
 /// A comparison's mask (signed lanes) as the unsigned bits of reg_bits_t.
 template <class M>
 [[nodiscard]] DUALQUAT_INLINE auto as_bits(const M& m) noexcept {
-    using E = std::make_unsigned_t<std::remove_reference_t<decltype(m[0])>>;
+    using E = std::make_unsigned_t<std::remove_cv_t<std::remove_reference_t<decltype(m[0])>>>;
     using U __attribute__((vector_size(sizeof(M)))) = E;
     return __builtin_bit_cast(U, m);
 }
@@ -682,7 +683,7 @@ template <int I0, int I1, int I2, int I3, class T, std::size_t K>
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
     if constexpr (sizeof(R) > target_bytes) {
-        using E = std::remove_reference_t<decltype(R{}[0])>;
+        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
         using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
         return *static_cast<const U*>(static_cast<const void*>(p));
     } else {
@@ -694,7 +695,7 @@ template <class R>
 template <class R>
 DUALQUAT_INLINE void reg_store(unsigned char* p, const R& r) noexcept {
     if constexpr (sizeof(R) > target_bytes) {
-        using E = std::remove_reference_t<decltype(R{}[0])>;
+        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
         using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
         *static_cast<U*>(static_cast<void*>(p)) = r;
     } else {
