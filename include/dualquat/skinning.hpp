@@ -270,11 +270,16 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     }
 }
 
-/// A column-major 4x4 read as the 3x4 it ends in (the last row is ignored).
+/// The 3x4 that a column-major 4x4 ends in (its last row ignored), from element(e), the 4x4's
+/// element e: element 4 r + c of the 3x4 is element 4 c + r of the 4x4.
+template <class A, class Element>
+[[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> from_column_major(const Element& element) noexcept {
+    return {element(0), element(4),  element(8), element(12), element(1),  element(5),
+            element(9), element(13), element(2), element(6),  element(10), element(14)};
+}
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> as3x4(const std::array<A, 16>& m) noexcept {
-    // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
-    return {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]};
+    return from_column_major<A>([&](std::size_t e) DUALQUAT_LAMBDA_INLINE { return m[e]; });
 }
 
 // ---- values in lanes: lane l of a lane value belongs to vertex i + l. A = T for one vertex.
@@ -426,10 +431,10 @@ struct Lanes<lanes::Pack> {
                                 pack(r1[0]), pack(r1[1]), pack(r1[2]), pack(r1[3]),
                                 pack(r2[0]), pack(r2[1]), pack(r2[2]), pack(r2[3])};
         } else if constexpr (std::is_same_v<P, std::array<float, 16>>) {
-            const auto c0 = at(0), c1 = at(4), c2 = at(8), c3 = at(12);  // the columns
-            return Matrix3x4<A>{pack(c0[0]), pack(c1[0]), pack(c2[0]), pack(c3[0]),
-                                pack(c0[1]), pack(c1[1]), pack(c2[1]), pack(c3[1]),
-                                pack(c0[2]), pack(c1[2]), pack(c2[2]), pack(c3[2])};
+            const std::array<std::array<lanes::Reg, 4>, 4> c{at(0), at(4), at(8), at(12)};
+            return from_column_major<A>([&](std::size_t e) DUALQUAT_LAMBDA_INLINE {
+                return pack(c[e / 4][e % 4]);  // c[column][row], the last row not read
+            });
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<float>>);
             const auto a = at(0), b = at(4), c = at(5);  // elements 0..3, 4..7, 5..8
@@ -463,13 +468,12 @@ struct Lanes<lanes::Pack> {
 /// transposition pays for doubles).
 namespace lanes {
 using PackD = simd::Pack<double, bytes, 1>;
-using RegD = simd::reg_t<double, bytes>;
 
-/// Lane l of the result: at(l)[e].
-template <class At, std::size_t... L>
-[[nodiscard]] DUALQUAT_INLINE PackD gather(const At& at, std::size_t e,
-                                           std::index_sequence<L...> /*lanes*/) noexcept {
-    return {{RegD{at(L)[e]...}}};
+/// Lane l of the result: at(l)[e] for l in L (the lanes beyond are 0).
+template <class T, std::size_t W, class At, std::size_t... L>
+[[nodiscard]] DUALQUAT_INLINE simd::Pack<T, W, 1> gather(
+    const At& at, std::size_t e, std::index_sequence<L...> /*lanes*/) noexcept {
+    return {{simd::reg_t<T, W>{at(L)[e]...}}};
 }
 }  // namespace lanes
 
@@ -479,7 +483,7 @@ struct Lanes<lanes::PackD> {
     static constexpr std::size_t count = lanes::bytes / sizeof(double);
     template <class At>
     [[nodiscard]] static DUALQUAT_INLINE A gather(const At& at, std::size_t e) noexcept {
-        return lanes::gather(at, e, std::make_index_sequence<count>{});
+        return lanes::gather<double, lanes::bytes>(at, e, std::make_index_sequence<count>{});
     }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
@@ -495,9 +499,7 @@ struct Lanes<lanes::PackD> {
             return Matrix3x4<A>{g(0), g(1), g(2), g(3), g(4),  g(5),
                                 g(6), g(7), g(8), g(9), g(10), g(11)};
         } else if constexpr (std::is_same_v<P, std::array<double, 16>>) {
-            // Element 4 r + c of the 3x4 is element 4 c + r of the column-major 4x4.
-            return Matrix3x4<A>{g(0), g(4),  g(8), g(12), g(1),  g(5),
-                                g(9), g(13), g(2), g(6),  g(10), g(14)};
+            return from_column_major<A>(g);
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<double>>);
             return Matrix3x3<A>{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7), g(8)};
@@ -559,12 +561,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     } else {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; ++j) {
-            simd::reg_t<T, W> r{};
-            DUALQUAT_SKIN_UNROLL
-            for (std::size_t l = 0; l < L; ++l) {
-                r[l] = weights(l)[j];
-            }
-            v.w[j] = P{{r}};
+            v.w[j] = lanes::gather<T, W>(weights, j, std::make_index_sequence<L>{});
         }
     }
     if constexpr (Pivot) {
@@ -759,17 +756,27 @@ struct BlockBones {
     const P* palette;
     const BlockInfluences<K, L, A>& v;
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
-        return Lanes<A>::template fetch<P>(
-            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.bone[j][l]; });
+        return at(v.bone[j]);
     }
-    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
-        return Lanes<A>::template fetch<P>(
-            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return palette + v.pivot_bone[l]; });
-    }
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept { return at(v.pivot_bone); }
     /// The pivot's real part (a palette of poses).
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot_real() const noexcept {
-        return Lanes<A>::template fetch<decltype(P::real)>(
-            [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return &palette[v.pivot_bone[l]].real; });
+        return at<decltype(P::real)>(v.pivot_bone);
+    }
+
+private:
+    /// Lane l: the bone index[l], whole (Part = P) or its real part.
+    template <class Part = P>
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) at(
+        const std::uint32_t (&index)[L]) const noexcept {
+        return Lanes<A>::template fetch<Part>([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            const P& b = palette[index[l]];
+            if constexpr (std::is_same_v<Part, P>) {
+                return &b;
+            } else {
+                return &b.real;
+            }
+        });
     }
 };
 
