@@ -518,6 +518,9 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     DUALQUAT_ASSERT(all_unit_in(a, n) && all_unit_in(b, n),
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
 #if DUALQUAT_DISPATCH
+    // First: on a CPU with AVX-512 the dispatched loop takes the screw interpolators (both
+    // layouts) and DLB on component arrays, so the loops below run there only for DLB on pose
+    // arrays, and on every other CPU or build.
     if (dispatched_pair_loop<PerElement>(op, a, b, t, out, n)) {
         return;
     }
