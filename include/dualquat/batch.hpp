@@ -118,12 +118,14 @@ template <class T>
 using LongLanes = T;
 #endif
 
-/// Elements i .. i + size - 1 of V's lanes (AoS), as one pose of packs, and back.
-template <class V, class T>
-[[nodiscard]] DUALQUAT_INLINE Pose<Quaternion<V>> load_poses(const DualQuaternion<T>* p) noexcept {
-    Pose<Quaternion<V>> z{};
-    simd::load_aos(&p->real.w, z.r.w, z.r.x, z.r.y, z.r.z, z.d.w, z.d.x, z.d.y, z.d.z);
-    return z;
+/// Elements i .. i + size - 1 of V's lanes (AoS), as one pose of packs (a Pose, or a
+/// DualQuaternion for the public formulas: built in place, since g++ kept a Pose converted to one
+/// in memory, a store and a load of every component), and back.
+template <class V, class R = Pose<Quaternion<V>>, class T>
+[[nodiscard]] DUALQUAT_INLINE R load_poses(const DualQuaternion<T>* p) noexcept {
+    V rw{}, rx{}, ry{}, rz{}, dw{}, dx{}, dy{}, dz{};
+    simd::load_aos(&p->real.w, rw, rx, ry, rz, dw, dx, dy, dz);
+    return {{rw, rx, ry, rz}, {dw, dx, dy, dz}};
 }
 template <class V, class T>
 DUALQUAT_INLINE void store_poses(DualQuaternion<T>* p, const Pose<Quaternion<V>>& z) noexcept {
@@ -601,8 +603,9 @@ void normalize_loop(const In& in, const Out& out, std::size_t n) {
 }
 
 /// transform_point (conversions.hpp) on packs: point i through pose(i). Inlined into its two
-/// callers, so that the one pose of the first is a local there (no store to out can alias it:
-/// it stays in registers instead of being reloaded or copied for every pack).
+/// callers, so that the one pose of the first is a local there (no store to out can alias it).
+/// That caller keeps it as one element and splats it in pose_at: the splat is hoisted out of the
+/// loop, where a splatted pose kept for the remainder was stored to the stack in every pass.
 template <class V, class PoseAt, class T>
 DUALQUAT_INLINE void transform_loop(const PoseAt& pose_at, const Vector3<T>* p, Vector3<T>* out,
                                     std::size_t n) {
@@ -634,8 +637,7 @@ template <class V, class T>
 struct PosesAt {
     const DualQuaternion<T>* pose;
     [[nodiscard]] DUALQUAT_INLINE DualQuaternion<V> operator()(std::size_t i) const noexcept {
-        const Pose<Quaternion<V>> z = load_poses<V>(pose + i);
-        return {z.r, z.d};
+        return load_poses<V, DualQuaternion<V>>(pose + i);
     }
     [[nodiscard]] DualQuaternion<V> operator()(std::size_t i, std::size_t rem) const noexcept {
         constexpr std::size_t N = simd::lane_traits<V>::size;
@@ -643,8 +645,7 @@ struct PosesAt {
         for (std::size_t j = 0; j < N; ++j) {
             q[j] = j < rem ? pose[i + j] : DualQuaternion<T>::identity();
         }
-        const Pose<Quaternion<V>> z = load_poses<V>(q);
-        return {z.r, z.d};
+        return load_poses<V, DualQuaternion<V>>(q);
     }
 };
 
@@ -841,10 +842,12 @@ void transform_point(const DualQuaternion<T>& pose, const Vector3<T>* p, Vector3
                      std::size_t n) {
     DUALQUAT_ASSERT(n == 0 || (p && out), "batch::transform_point: null pointer");
     using V = ::dualquat::detail::ShortLanes<T>;
-    const DualQuaternion<V> z = ::dualquat::detail::splat_pose<V>(pose);
+    const DualQuaternion<T> z = pose;  // a local: no store to out can change it
     ::dualquat::detail::transform_loop<V>(
-        [&z](std::size_t, std::size_t = 0) noexcept -> const DualQuaternion<V>& { return z; }, p,
-        out, n);
+        [&z](std::size_t, std::size_t = 0) noexcept {
+            return ::dualquat::detail::splat_pose<V>(z);  // hoisted out of the loop
+        },
+        p, out, n);
 }
 
 /// @brief out[i] = transform_point(pose[i], p[i]) for i < n: one pose per point.
