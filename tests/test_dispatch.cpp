@@ -141,4 +141,28 @@ TEST_SUITE("dispatch") {
             }
         }
     }
+
+    TEST_CASE_TEMPLATE(
+        "batch::dlb on pose arrays gives the scalar bits on both sides of the size up to which it "
+        "dispatches (2^18 float poses)",
+        T, float, double) {
+        std::vector<DQ<T>> ea, eb;
+        edge_pairs(ea, eb);
+        for (const std::size_t n : {std::size_t{1} << 18, (std::size_t{1} << 18) + 1}) {
+            CAPTURE(n);
+            std::vector<DQ<T>> a(n), b(n), out(n);
+            std::vector<T> t(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                a[i] = ea[i % ea.size()];
+                b[i] = eb[i % eb.size()];
+                t[i] = T(i % 9) / T(8);
+            }
+            dq::batch::dlb(a.data(), b.data(), t.data(), out.data(), n);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                differ += same_bits(out[i], dq::dlb(a[i], b[i], t[i])) ? 0u : 1u;
+            }
+            CHECK(differ == 0);
+        }
+    }
 }

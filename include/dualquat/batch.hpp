@@ -419,14 +419,19 @@ DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, con
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
            __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
 }
+/// DLB on float pose arrays dispatches up to this many elements (8 MiB an array): up to there
+/// the wide loop measured faster than the baseline's, over 10^6 elements (bound by memory)
+/// slower (docs/performance.md). A bound on the arrays, not on the CPU's cache sizes.
+inline constexpr std::size_t dispatch_dlb_poses_max = std::size_t{1} << 18;
 /// The dispatch target run, where the CPU has it and the kernel gains from it; false otherwise
-/// (the caller runs its own loop). DLB on pose arrays stays on the baseline: beyond the cache it
-/// is bound by memory, and there the wide loop was measured slower (docs/performance.md).
+/// (the caller runs its own loop). DLB on double pose arrays stays on the baseline (in cache it
+/// gained little, bound by memory it lost much), on float ones beyond the bound above.
 template <bool PerElement, class Op, class In, class Out, class T>
 bool dispatched_pair_loop(const Op& op, const In& a, const In& b, const T* t, const Out& out,
                           std::size_t n) {
-    if constexpr (Op::screw || !In::interleaved) {
-        if (cpu_has_avx512()) {
+    constexpr bool poses_dlb = !Op::screw && In::interleaved;
+    if constexpr (!poses_dlb || std::is_same_v<T, float>) {
+        if ((!poses_dlb || n <= dispatch_dlb_poses_max) && cpu_has_avx512()) {
             pair_loop_avx512<PerElement>(op, a, b, t, out, n);
             return true;
         }
@@ -521,8 +526,8 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
                     (std::string(name) + ": inputs must be unit; normalize() them").c_str());
 #if DUALQUAT_DISPATCH
     // First: on a CPU with AVX-512 the dispatched loop takes the screw interpolators (both
-    // layouts) and DLB on component arrays, so the loops below run there only for DLB on pose
-    // arrays, and on every other CPU or build.
+    // layouts) and DLB (but on double pose arrays and long float ones), so the loops below run
+    // there only for those, and on every other CPU or build.
     if (dispatched_pair_loop<PerElement>(op, a, b, t, out, n)) {
         return;
     }
@@ -655,8 +660,9 @@ struct PosesAt {
 namespace batch {
 inline namespace DUALQUAT_ABI {
 
-/// @brief The registers the screw kernels (sclerp, seplerp, kenlerp; dlb on component arrays)
-/// of this translation unit's configuration run on this CPU: "avx512" where they dispatch at run
+/// @brief The registers the screw kernels (sclerp, seplerp, kenlerp; dlb on component arrays
+/// and on float pose arrays up to 2^18 elements) of this translation unit's configuration run on
+/// this CPU: "avx512" where they dispatch at run
 /// time (DUALQUAT_DISPATCH, config.hpp) and the CPU has AVX-512, else the compile-time
 /// instruction set's: "avx512", "avx", "sse2", or "scalar" (no vector registers). For logs and
 /// bug reports.
