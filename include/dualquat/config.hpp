@@ -323,9 +323,8 @@ template <class T>
     return x <= T(0) && x >= T(0);
 }
 
-/// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly
-/// (and, inside the library, a T itself: T may be a SIMD pack there).
-template <class T>
+/// The argument behind scalar_t<T>: any arithmetic value but bool, converted to T explicitly.
+template <class T, bool = std::is_arithmetic_v<T>>
 struct ScalarArg {
     T value;
     template <class S, std::enable_if_t<(std::is_arithmetic_v<S> && !std::is_same_v<S, bool>) ||
@@ -335,6 +334,17 @@ struct ScalarArg {
         : value(static_cast<T>(s)) {}
     // NOLINTNEXTLINE(google-explicit-constructor): the point
     DUALQUAT_MEMBER constexpr operator T() const noexcept { return value; }
+};
+/// Inside the library T may be a SIMD pack: the argument is that pack, referred to, not copied
+/// (a pack of several registers held in memory would be copied by a call to memcpy). It lives
+/// until the end of the call's full expression, as the parameter does.
+template <class T>
+struct ScalarArg<T, false> {
+    const T& value;
+    // NOLINTNEXTLINE(google-explicit-constructor): the point
+    DUALQUAT_MEMBER constexpr ScalarArg(const T& s) noexcept : value(s) {}
+    // NOLINTNEXTLINE(google-explicit-constructor): the point
+    DUALQUAT_MEMBER constexpr operator const T&() const noexcept { return value; }
 };
 
 }  // namespace detail

@@ -67,7 +67,7 @@ template <class Q, class L>
 [[nodiscard]] DUALQUAT_INLINE Q screw_q1(const Pose<Q>& a, const Pose<Q>& b,
                                          const shape_scalar_t<Q>& w, const L& t) noexcept {
     using T = simd::value_t<L>;
-    const Q q1 = b.r - w * a.r;
+    Q q1 = b.r - w * a.r;
     // r_B - w r_A is r_A (0, v_X) for a unit r_A, perpendicular to it. A unit defect
     // e = 1 - |r_A|^2 (inside the precondition's tolerance) leaves w e r_A in it, and rounding
     // about eps r_A: a component along r_A that the power multiplies by about tau. For t in
@@ -75,7 +75,10 @@ template <class Q, class L>
     // call); extrapolating it grows with |t| (float slerp(r, r, 1e4) was 1.2e-3 off the unit
     // sphere). Beyond |t| = 2 it is removed, so the output keeps the input's defect.
     const auto far = simd::abs(t) > T(2);
-    return simd::any(far) ? remove_along(a.r, q1, far) : q1;
+    if (simd::any(far)) {
+        q1 = remove_along(a.r, q1, far);
+    }
+    return q1;  // one named result, built in place (a copy of a pack quaternion is a memcpy call)
 }
 
 template <bool WithDual, class Q, class L>
@@ -83,9 +86,10 @@ template <bool WithDual, class Q, class L>
                                                          const L& t) noexcept {
     using T = simd::value_t<L>;
     const shape_scalar_t<Q> w = dot4(a.r, b.r);
-    const Q q1 = screw_q1(a, b, w, t);
-    return {w, q1, to_lanes<Q>(shape_sqrt(dot4(q1, q1))),
-            WithDual ? to_lanes<Q>(dot4_sum(a.r, b.d, a.d, b.r)) : simd::splat<L>(T(0))};
+    ScrewPrep<Q> p{w, screw_q1(a, b, w, t), {}, {}};  // Q1 built in its place
+    p.s = to_lanes<Q>(shape_sqrt(dot4(p.q1, p.q1)));
+    p.wd = WithDual ? to_lanes<Q>(dot4_sum(a.r, b.d, a.d, b.r)) : simd::splat<L>(T(0));
+    return p;
 }
 
 /// c, S, g of the power, the shortest-path sign folded into S: B is replaced by -B where
@@ -123,16 +127,15 @@ template <class Q, class L>
 /// t^2 w_d, w_d the rounding of the inputs' r . d (4.8e6 for float poses 2e5 from the origin at
 /// t = 3.5e4), and one pass leaves eps times it (r . d = 0.4, 1e-5 relative; the second pass
 /// leaves eps |d|).
+/// In place: d is the result's dual part (a copy of a pack quaternion is a memcpy call).
 template <class Q, class L>
-[[nodiscard]] DUALQUAT_INLINE Q without_extrapolation_drift(const Q& r, const Q& d,
-                                                            const L& t) noexcept {
+DUALQUAT_INLINE void remove_extrapolation_drift(const Q& r, Q& d, const L& t) noexcept {
     const auto far = simd::abs(t) > simd::value_t<L>(2);
-    if (!simd::any(far)) {
-        return d;
+    if (simd::any(far)) {
+        Q once = remove_along(r, d, far);
+        shape_opaque(once);  // -ffast-math would fold the second pass into the first
+        d = remove_along(r, once, far);
     }
-    Q once = remove_along(r, d, far);
-    shape_opaque(once);  // -ffast-math would fold the second pass into the first
-    return remove_along(r, once, far);
 }
 
 /// Half the SEP translation, 1/2 ((1 - t) t_A + t t_B) (the same for B and -B), in the
@@ -164,8 +167,9 @@ struct SclerpKernel {
     [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
                                                  const ScrewPrep<Q>& p, const PowerScalars<L>& k,
                                                  const L& t, NoEarly) const noexcept {
-        const Q real = screw_real(a, p, k);
-        return {real, without_extrapolation_drift(real, screw_dual(a, b, p, k, t), t)};
+        Pose<Q> z{screw_real(a, p, k), screw_dual(a, b, p, k, t)};
+        remove_extrapolation_drift(z.r, z.d, t);
+        return z;
     }
 };
 
@@ -187,8 +191,9 @@ struct SeplerpKernel : ChordEarly {
     [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>&,
                                                  const ScrewPrep<Q>& p, const PowerScalars<L>& k,
                                                  const L&, const Q& h) const noexcept {
-        const Q real = screw_real(a, p, k);
-        return {real, pure_times(h, real)};
+        Pose<Q> z{screw_real(a, p, k), {}};
+        z.d = pure_times(h, z.r);
+        return z;
     }
 };
 
@@ -232,9 +237,11 @@ struct KenlerpKernel : ChordEarly {
     [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
                                                  const ScrewPrep<Q>& p, const PowerScalars<L>& k,
                                                  const L& t, const Q& h) const noexcept {
-        const Q real = screw_real(a, p, k);
+        Pose<Q> z{screw_real(a, p, k), {}};
+        const Q& real = z.r;
         if (detail::math::fabs(beta) > T(2)) {
-            return {real, pure_times(kenlerp_far_half_translation(a, b, p, k, t, h, beta), real)};
+            z.d = pure_times(kenlerp_far_half_translation(a, b, p, k, t, h, beta), real);
+            return z;
         }
         const Q d_screw = screw_dual(a, b, p, k, t);
         const Q d_chord = pure_times(h, real);
@@ -244,9 +251,9 @@ struct KenlerpKernel : ChordEarly {
         const shape_scalar_t<Q> screw_weight = from_lanes<Q>(simd::splat<L>(beta));
         const shape_scalar_t<Q> drift = screw_weight * dot4(real, d_screw);
         const shape_scalar_t<Q> chord_weight = from_lanes<Q>(simd::splat<L>(T(1) - beta));
-        return {real,
-                without_extrapolation_drift(
-                    real, (chord_weight * d_chord + screw_weight * d_screw) - drift * real, t)};
+        z.d = (chord_weight * d_chord + screw_weight * d_screw) - drift * real;
+        remove_extrapolation_drift(real, z.d, t);
+        return z;
     }
 };
 

@@ -163,7 +163,7 @@ template <class T>
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Quaternion<T> operator*(const scalar_t<T>& s,
                                                                 const Quaternion<T>& a) noexcept {
-    const T k = s;
+    const T& k = s;
     return {k * a.w, k * a.x, k * a.y, k * a.z};
 }
 /// Componentwise product with a scalar.

@@ -83,12 +83,13 @@ template <bool WithDual, class V>
     // The series are in phi^2 but their terms grow with tau^2 phi^2: x = max(1, |tau|) phi.
     const V abs_tau = simd::abs(tau);
     const V x = select(abs_tau > T(1), abs_tau, one) * phi;
-    V S = sc.sin * inv_s;
-    V g = simd::splat<V>(T(0));
+    // The result built in place (its members updated below): copies of packs held in memory
+    // would be calls to memcpy.
+    PowerScalars<V> r{sc.cos, sc.sin * inv_s, simd::splat<V>(T(0)), sc.outside, phi, sc.sin};
     if constexpr (WithDual) {
         // G w_d = ((tau c s - sn w) / s) (w_d / s) / s: never forms s^3, which would underflow
         // for tiny s (large |tau|) while the product is representable.
-        g = (tau * sc.cos * s - sc.sin * w) * inv_s * (wd * inv_s) * inv_s;
+        r.g = (tau * sc.cos * s - sc.sin * w) * inv_s * (wd * inv_s) * inv_s;
     }
     constexpr T threshold =
         WithDual ? SeriesThreshold<T>::cancelling() : SeriesThreshold<T>::small();
@@ -102,7 +103,7 @@ template <bool WithDual, class V>
         const V a = tp2 - p2;  // (tau^2 - 1) phi^2
         const V S_series =
             tau * (T(1) - a * T(1.0L / 6) + a * (T(3) * tp2 - T(7) * p2) * T(1.0L / 360));
-        S = select(x < SeriesThreshold<T>::small(), S_series, S);
+        r.S = select(x < SeriesThreshold<T>::small(), S_series, r.S);
         if constexpr (WithDual) {
             // G = tau (tau^2 - 1) (-1/3 + b phi^2 / 30 - b (3 tau^2 - 20) phi^4 / 2520),
             // b = tau^2 - 4; g = G w_d, exactly 0 where w_d is (a pure translation: w_d = 0 and
@@ -112,10 +113,10 @@ template <bool WithDual, class V>
                 tau * (tau * tau - T(1)) *
                 (T(-1.0L / 3) + b * T(1.0L / 30) - b * (T(3) * tp2 - T(20) * p2) * T(1.0L / 2520));
             const V g_series = select(simd::abs(wd) <= T(0), simd::splat<V>(T(0)), G * wd);
-            g = select(x < SeriesThreshold<T>::cancelling(), g_series, g);
+            r.g = select(x < SeriesThreshold<T>::cancelling(), g_series, r.g);
         }
     }
-    return {sc.cos, S, g, sc.outside, phi, sc.sin};
+    return r;
 }
 
 /// alpha and gamma of bulge_scalars() below.
