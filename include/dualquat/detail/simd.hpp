@@ -71,7 +71,7 @@ inline constexpr T round_magic = std::is_same_v<T, float> ? T(0x1.8p23) : T(0x1.
 
 /// Makes x opaque to the optimizer (no instruction): the reassociation of -ffast-math and the
 /// contraction into fused multiply-adds stop at it. Used where the order of the rounding
-/// matters: the argument reduction of sincos, the magic rounding, and the quantities that decide
+/// matters: the argument reduction of sincos and the magic rounding (under -ffast-math), and the quantities that decide
 /// a branch (the shortest-path sign, the series thresholds), which the scalar and the batch code
 /// must decide alike.
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
@@ -120,7 +120,9 @@ template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] DUALQUAT_INLINE T round_nearest(T x, bits_t<T>& q) noexcept {
     T kd = x + round_magic<T>;
-    opaque(kd);
+#if defined(__FAST_MATH__)
+    opaque(kd);  // -ffast-math would fold (x + magic) - magic into x
+#endif
     std::memcpy(&q, &kd, sizeof q);
     return kd - round_magic<T>;
 }
@@ -519,7 +521,9 @@ template <class T, std::size_t W, std::size_t K>
 [[nodiscard]] DUALQUAT_INLINE Pack<T, W, K> round_nearest(const Pack<T, W, K>& x,
                                                           PackMask<T, W, K>& q) noexcept {
     Pack<T, W, K> kd = x + round_magic<T>;
-    opaque(kd);
+#if defined(__FAST_MATH__)
+    opaque(kd);  // -ffast-math would fold (x + magic) - magic into x
+#endif
     each<K>([&](auto i)
                 DUALQUAT_LAMBDA_INLINE { q.p[i] = __builtin_bit_cast(reg_bits_t<T, W>, kd.p[i]); });
     return kd - round_magic<T>;
