@@ -334,6 +334,16 @@ DUALQUAT_NOINLINE void store_with_fixups(const LanePoses<V>& r, const Scalar& sc
     for (std::size_t j = 0; j < N; ++j) out.set(i + j, tmp[j]);
 }
 
+/// A block with fixup lanes of a short kernel (DLB), out of line and computed again there: with
+/// the block's result passed to a function, g++ stored every component to the stack in every
+/// pass (the result is read there only), which bound by memory cost more than the kernel.
+template <class V, class Op, class In, class Out, class TAt>
+DUALQUAT_NOINLINE void pair_block_with_fixups(const Op& op, const In& a, const In& b, const V& t,
+                                              const TAt& t_at, const Out& out, std::size_t i) {
+    store_with_fixups(
+        op.lanes(a.template load<V>(i), b.template load<V>(i), t),
+        [&](std::size_t j) { return op.scalar(a.get(i + j), b.get(i + j), t_at(j)); }, out, i);
+}
 /// V's lanes of elements from i: the kernel, stored, or with its fixup lanes recomputed.
 template <class V, class Op, class In, class Out, class TAt>
 DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t, const TAt& t_at,
@@ -341,7 +351,10 @@ DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V&
     const LanePoses<V> r = op.lanes(a.template load<V>(i), b.template load<V>(i), t);
     if (!simd::any(r.fixup)) {
         out.store(i, r.z);
+    } else if constexpr (!Op::screw) {
+        pair_block_with_fixups(op, a, b, t, t_at, out, i);
     } else {
+        // The screw kernels are long: computed once (and bound by arithmetic, not memory).
         store_with_fixups(
             r, [&](std::size_t j) { return op.scalar(a.get(i + j), b.get(i + j), t_at(j)); }, out,
             i);
@@ -573,9 +586,9 @@ DUALQUAT_INLINE void normalize_block(const In& in, const Out& out, std::size_t i
         out.store(i, r.z);
     } else {
         // The out-of-line call gets a copy: with r's own address taken g++ kept r in memory on
-        // the common path too (two stores of every component for every pack). pair_block() is
-        // left as it is: there the same copy made the double loop on component arrays slower,
-        // with the same instructions (the commit that added this says by how much).
+        // the common path too (two stores of every component for every pack). pair_block()
+        // computes DLB's block again out of line instead (pair_block_with_fixups), which here
+        // measured slower; the copy there made the double loop on component arrays slower.
         const LanePoses<V> cold = r;
         store_with_fixups(
             cold, [&](std::size_t j) { return ::dualquat::normalize(in.get(i + j)); }, out, i);
