@@ -237,21 +237,22 @@ struct KenlerpKernel : ChordEarly {
     [[nodiscard]] DUALQUAT_INLINE Pose<Q> finish(const Pose<Q>& a, const Pose<Q>& b,
                                                  const ScrewPrep<Q>& p, const PowerScalars<L>& k,
                                                  const L& t, const Q& h) const noexcept {
-        Pose<Q> z{screw_real(a, p, k), {}};
-        const Q& real = z.r;
         if (detail::math::fabs(beta) > T(2)) {
-            z.d = pure_times(kenlerp_far_half_translation(a, b, p, k, t, h, beta), real);
+            Pose<Q> z{screw_real(a, p, k), {}};
+            z.d = pure_times(kenlerp_far_half_translation(a, b, p, k, t, h, beta), z.r);
             return z;
         }
-        const Q d_screw = screw_dual(a, b, p, k, t);
+        // Built in place: the dual part starts as ScLERP's, d_screw.
+        Pose<Q> z{screw_real(a, p, k), screw_dual(a, b, p, k, t)};
+        const Q& real = z.r;
         const Q d_chord = pure_times(h, real);
         // d_chord is perpendicular to r; d_screw carries the inputs' unit defect r . d, with a
         // weight below 1, and beta > 1 would amplify it call after call: its part along r
         // carries no transform (docs/math.md §2) and is removed.
         const shape_scalar_t<Q> screw_weight = from_lanes<Q>(simd::splat<L>(beta));
-        const shape_scalar_t<Q> drift = screw_weight * dot4(real, d_screw);
+        const shape_scalar_t<Q> drift = screw_weight * dot4(real, z.d);
         const shape_scalar_t<Q> chord_weight = from_lanes<Q>(simd::splat<L>(T(1) - beta));
-        z.d = (chord_weight * d_chord + screw_weight * d_screw) - drift * real;
+        z.d = (chord_weight * d_chord + screw_weight * z.d) - drift * real;
         remove_extrapolation_drift(real, z.d, t);
         return z;
     }
