@@ -414,8 +414,8 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
 // the screw kernels, as at -mavx512f), in a function compiled for that instruction set, without
 // contraction (the baseline's bits), run by dispatched_pair_loop() where the CPU has it. Only
 // this function and what it inlines contain wider instructions (tests/abi checks that nothing
-// else reachable from baseline code does). Not AVX2: on the one CPU measured (AMD Zen 5) its
-// packs ran pose arrays slower than SSE2 does (docs/performance.md).
+// else reachable from baseline code does). No AVX2 target yet (docs/performance.md has what it
+// would gain).
 /// @cond INTERNAL
 #define DUALQUAT_TARGET_AVX512 \
     __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
@@ -675,10 +675,9 @@ inline namespace DUALQUAT_ABI {
 
 /// @brief The registers the screw kernels (sclerp, seplerp, kenlerp; dlb on component arrays
 /// and on float pose arrays up to 2^18 elements) of this translation unit's configuration run on
-/// this CPU: "avx512" where they dispatch at run
-/// time (DUALQUAT_DISPATCH, config.hpp) and the CPU has AVX-512, else the compile-time
-/// instruction set's: "avx512", "avx", "sse2", or "scalar" (no vector registers). For logs and
-/// bug reports.
+/// this CPU: "avx512" where they dispatch at run time (DUALQUAT_DISPATCH, config.hpp) and the
+/// CPU has AVX-512, else the compile-time instruction set's: "avx512", "avx", "sse2", or
+/// "scalar" (no vector registers). For logs and bug reports.
 [[nodiscard]] inline const char* registers() noexcept {
 #if DUALQUAT_DISPATCH
     if (::dualquat::detail::cpu_has_avx512()) {
