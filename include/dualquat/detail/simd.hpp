@@ -202,6 +202,30 @@ template <class R, class F>
     return reg_join(lo, hi, std::make_index_sequence<n>{});
 }
 
+/// A register from memory (any alignment) and back.
+template <class R>
+[[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
+    if constexpr (sizeof(R) > target_bytes) {
+        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
+        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
+        return *static_cast<const U*>(static_cast<const void*>(p));
+    } else {
+        R r{};
+        std::memcpy(&r, p, sizeof r);
+        return r;
+    }
+}
+template <class R>
+DUALQUAT_INLINE void reg_store(unsigned char* p, const R& r) noexcept {
+    if constexpr (sizeof(R) > target_bytes) {
+        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
+        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
+        *static_cast<U*>(static_cast<void*>(p)) = r;
+    } else {
+        std::memcpy(p, &r, sizeof r);
+    }
+}
+
 /// x in every lane of a register (an initializer list: R{} + x would add 0 at run time, as
 /// x + 0 is not x for x = -0).
 template <class R, class T, std::size_t... I>
@@ -551,13 +575,12 @@ DUALQUAT_INLINE void apply_quadrant(const PackMask<T, W, K>& q, Pack<T, W, K>& s
 /// Lanes from memory (any alignment) and back.
 template <class P>
 [[nodiscard]] DUALQUAT_INLINE P load(const typename P::value_type* p) noexcept {
-    using T = typename P::value_type;
     constexpr std::size_t W = sizeof(typename P::R);
     P r{};
     if constexpr (W > target_bytes) {  // see target_bytes
-        using U __attribute__((vector_size(W), aligned(alignof(T)), may_alias)) = T;
         each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            r.p[i] = *static_cast<const U*>(static_cast<const void*>(p + i * P::lanes_per_reg));
+            r.p[i] = reg_load<typename P::R>(static_cast<const unsigned char*>(
+                static_cast<const void*>(p + i * P::lanes_per_reg)));
         });
     } else {
         std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
@@ -567,9 +590,9 @@ template <class P>
 template <class T, std::size_t W, std::size_t K>
 DUALQUAT_INLINE void store(T* p, const Pack<T, W, K>& v) noexcept {
     if constexpr (W > target_bytes) {
-        using U __attribute__((vector_size(W), aligned(alignof(T)), may_alias)) = T;
         each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            *static_cast<U*>(static_cast<void*>(p + i * (W / sizeof(T)))) = v.p[i];
+            reg_store(static_cast<unsigned char*>(static_cast<void*>(p + i * (W / sizeof(T)))),
+                      v.p[i]);
         });
     } else {
         std::memcpy(p, static_cast<const void*>(v.p), sizeof v.p);
@@ -676,35 +699,6 @@ template <int I0, int I1, int I2, int I3, class T, std::size_t K>
                                            2 + I3 % 2);
     }
     return out;
-}
-
-/// N = W / sizeof(T) elements of C components (C = 8: dual quaternions, C = 3: vectors) stored
-/// one after the other at p, into one register per component (lane i = element i), and back.
-/// The 8N values have index (lane, component) = 8 lane + component and must get
-/// (component, lane) = N component + lane: a rotation of the index bits by 3 to the right, or
-/// by log2(N) to the left. A perfect unshuffle (even elements, then odd) rotates them right by
-/// one, a perfect shuffle (zip) left by one.
-template <class R>
-[[nodiscard]] DUALQUAT_INLINE R reg_load(const unsigned char* p) noexcept {
-    if constexpr (sizeof(R) > target_bytes) {
-        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
-        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
-        return *static_cast<const U*>(static_cast<const void*>(p));
-    } else {
-        R r{};
-        std::memcpy(&r, p, sizeof r);
-        return r;
-    }
-}
-template <class R>
-DUALQUAT_INLINE void reg_store(unsigned char* p, const R& r) noexcept {
-    if constexpr (sizeof(R) > target_bytes) {
-        using E = std::remove_cv_t<std::remove_reference_t<decltype(R{}[0])>>;
-        using U __attribute__((vector_size(sizeof(R)), aligned(alignof(E)), may_alias)) = E;
-        *static_cast<U*>(static_cast<void*>(p)) = r;
-    } else {
-        std::memcpy(p, &r, sizeof r);
-    }
 }
 
 /// N = W / sizeof(T) elements of 8 components (dual quaternions) stored one after the other at
