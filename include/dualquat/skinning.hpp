@@ -270,16 +270,11 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     }
 }
 
-/// The 3x4 that a column-major 4x4 ends in (its last row ignored), from element(e), the 4x4's
-/// element e: element 4 r + c of the 3x4 is element 4 c + r of the 4x4.
-template <class A, class Element>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> from_column_major(const Element& element) noexcept {
-    return {element(0), element(4),  element(8), element(12), element(1),  element(5),
-            element(9), element(13), element(2), element(6),  element(10), element(14)};
-}
+/// The 3x4 that a column-major 4x4 ends in (its last row ignored): element 4 r + c of the 3x4 is
+/// element 4 c + r of the 4x4.
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE Matrix3x4<A> as3x4(const std::array<A, 16>& m) noexcept {
-    return from_column_major<A>([&](std::size_t e) DUALQUAT_LAMBDA_INLINE { return m[e]; });
+    return {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]};
 }
 
 // ---- values in lanes: lane l of a lane value belongs to vertex i + l. A = T for one vertex.
@@ -425,16 +420,6 @@ struct Lanes<lanes::Pack> {
             const auto r = at(0), d = at(4);  // (w, x, y, z) of the real and the dual part
             return DualQuaternion<A>{{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])},
                                      {pack(d[0]), pack(d[1]), pack(d[2]), pack(d[3])}};
-        } else if constexpr (std::is_same_v<P, Matrix3x4<float>>) {
-            const auto r0 = at(0), r1 = at(4), r2 = at(8);  // the rows
-            return Matrix3x4<A>{pack(r0[0]), pack(r0[1]), pack(r0[2]), pack(r0[3]),
-                                pack(r1[0]), pack(r1[1]), pack(r1[2]), pack(r1[3]),
-                                pack(r2[0]), pack(r2[1]), pack(r2[2]), pack(r2[3])};
-        } else if constexpr (std::is_same_v<P, std::array<float, 16>>) {
-            const std::array<std::array<lanes::Reg, 4>, 4> c{at(0), at(4), at(8), at(12)};
-            return from_column_major<A>([&](std::size_t e) DUALQUAT_LAMBDA_INLINE {
-                return pack(c[e / 4][e % 4]);  // c[column][row], the last row not read
-            });
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<float>>);
             const auto a = at(0), b = at(4), c = at(5);  // elements 0..3, 4..7, 5..8
@@ -495,11 +480,6 @@ struct Lanes<lanes::PackD> {
             return Quaternion<A>{g(0), g(1), g(2), g(3)};
         } else if constexpr (std::is_same_v<P, DualQuaternion<double>>) {
             return DualQuaternion<A>{{g(0), g(1), g(2), g(3)}, {g(4), g(5), g(6), g(7)}};
-        } else if constexpr (std::is_same_v<P, Matrix3x4<double>>) {
-            return Matrix3x4<A>{g(0), g(1), g(2), g(3), g(4),  g(5),
-                                g(6), g(7), g(8), g(9), g(10), g(11)};
-        } else if constexpr (std::is_same_v<P, std::array<double, 16>>) {
-            return from_column_major<A>(g);
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<double>>);
             return Matrix3x3<A>{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7), g(8)};
@@ -880,56 +860,92 @@ void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* sca
 }
 
 #if DUALQUAT_SKIN_LANES
-/// LBS of one float vertex with the blended matrix's columns in registers, lane r = row r:
+namespace lanes {
+/// Four T in one register (float; double with AVX) or two (double with SSE): a column (4x4) or a
+/// row (3x4) of a bone matrix.
+template <class T>
+inline constexpr std::size_t row_bytes = 4 * sizeof(T) < bytes ? 4 * sizeof(T) : bytes;
+template <class T>
+using Row = simd::Pack<T, row_bytes<T>, 4 * sizeof(T) / row_bytes<T>>;
+/// Element e of a Row.
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE T at(const Row<T>& r, std::size_t e) noexcept {
+    constexpr std::size_t per = row_bytes<T> / sizeof(T);
+    return r.p[e / per][e % per];
+}
+}  // namespace lanes
+
+/// LBS of one vertex with the blended matrix's columns in registers, lane r = row r:
 /// C_c = sum_j w_j col_c(M_j), then x' = ((C0 x + C1 y) + C2 z) + C3 and n' = (C0 n_x + C1 n_y)
 /// + C2 n_z: per row the operations of matrix_sum() and affine_point()/affine_vector() in their
 /// order (the same bits), four rows at once and no transposition per bone. A 4x4 palette's
 /// columns are in memory; a 3x4 palette's rows are blended, then transposed once.
+template <class T>
 struct ColumnsMap {
-    lanes::Reg4 c[4];
-    [[nodiscard]] DUALQUAT_INLINE Vector3<float> apply(const Vector3<float>& p,
-                                                       bool translate) const noexcept {
-        lanes::Reg4 r = c[0] * p.x + c[1] * p.y;
+    lanes::Row<T> c[4];
+    [[nodiscard]] DUALQUAT_INLINE Vector3<T> apply(const Vector3<T>& p,
+                                                   bool translate) const noexcept {
+        lanes::Row<T> r = c[0] * p.x + c[1] * p.y;
         r = r + c[2] * p.z;
         if (translate) {
             r = r + c[3];
         }
-        return {r[0], r[1], r[2]};
+        return {lanes::at(r, 0), lanes::at(r, 1), lanes::at(r, 2)};
     }
-    [[nodiscard]] DUALQUAT_INLINE Vector3<float> point(const Vector3<float>& p) const noexcept {
+    [[nodiscard]] DUALQUAT_INLINE Vector3<T> point(const Vector3<T>& p) const noexcept {
         return apply(p, true);
     }
-    [[nodiscard]] DUALQUAT_INLINE Vector3<float> normal(const Vector3<float>& n) const noexcept {
+    [[nodiscard]] DUALQUAT_INLINE Vector3<T> normal(const Vector3<T>& n) const noexcept {
         return apply(n, false);
     }
-    [[nodiscard]] DUALQUAT_INLINE Vector3<float> tangent(const Vector3<float>& t) const noexcept {
+    [[nodiscard]] DUALQUAT_INLINE Vector3<T> tangent(const Vector3<T>& t) const noexcept {
         return apply(t, false);
     }
 };
-/// sum_j w_j R_j of the four floats at offset o of each influence's bone: a column (4x4) or a
-/// row (3x4) of the blended matrix, in influence order.
-template <std::size_t K, class M>
-[[nodiscard]] DUALQUAT_INLINE lanes::Reg4 blended_row(const M* palette,
-                                                      const BlockInfluences<K, 1, float>& v,
-                                                      std::size_t o) noexcept {
-    lanes::Reg4 r = v.w[0] * lanes::load4(palette[v.bone[0][0]].data() + o);
+/// sum_j w_j R_j of the four T at offset o of each influence's bone: a column (4x4) or a row
+/// (3x4) of the blended matrix, in influence order.
+template <std::size_t K, class M, class T>
+[[nodiscard]] DUALQUAT_INLINE lanes::Row<T> blended_row(const M* palette,
+                                                        const BlockInfluences<K, 1, T>& v,
+                                                        std::size_t o) noexcept {
+    using R = lanes::Row<T>;
+    R r = v.w[0] * lanes::simd::load<R>(palette[v.bone[0][0]].data() + o);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        r = r + v.w[j] * lanes::load4(palette[v.bone[j][0]].data() + o);
+        r = r + v.w[j] * lanes::simd::load<R>(palette[v.bone[j][0]].data() + o);
     }
     return r;
 }
-template <std::size_t K, class M>
-[[nodiscard]] DUALQUAT_INLINE ColumnsMap
-lbs_columns(const M* palette, const BlockInfluences<K, 1, float>& v) noexcept {
-    if constexpr (std::is_same_v<M, std::array<float, 16>>) {
+template <std::size_t K, class M, class T>
+[[nodiscard]] DUALQUAT_INLINE ColumnsMap<T> lbs_columns(
+    const M* palette, const BlockInfluences<K, 1, T>& v) noexcept {
+    if constexpr (std::is_same_v<M, std::array<T, 16>>) {
         return {{blended_row(palette, v, 0), blended_row(palette, v, 4), blended_row(palette, v, 8),
                  blended_row(palette, v, 12)}};
     } else {
-        const lanes::Reg4 r0 = blended_row(palette, v, 0), r1 = blended_row(palette, v, 4),
-                          r2 = blended_row(palette, v, 8);
-        const std::array<lanes::Reg4, 4> c = lanes::transpose(r0, r1, r2, r2);
-        return {{c[0], c[1], c[2], c[3]}};
+        const lanes::Row<T> r0 = blended_row(palette, v, 0), r1 = blended_row(palette, v, 4),
+                            r2 = blended_row(palette, v, 8);
+        ColumnsMap<T> m{};
+        if constexpr (std::is_same_v<T, float>) {
+            const std::array<lanes::Reg4, 4> c =
+                lanes::transpose(r0.p[0], r1.p[0], r2.p[0], r2.p[0]);
+            for (std::size_t e = 0; e < 4; ++e) {
+                m.c[e].p[0] = c[e];
+            }
+        } else {
+            // Column e = (r0[e], r1[e], r2[e], r2[e]): two unpacks per pair of doubles.
+            constexpr std::size_t per = lanes::row_bytes<T> / sizeof(T);
+            DUALQUAT_SKIN_UNROLL
+            for (std::size_t e = 0; e < 4; ++e) {
+                const T col[4] = {lanes::at(r0, e), lanes::at(r1, e), lanes::at(r2, e),
+                                  lanes::at(r2, e)};
+                DUALQUAT_SKIN_UNROLL
+                for (std::size_t q = 0; q < 4; ++q) {
+                    m.c[e].p[q / per][q % per] = col[q];
+                }
+            }
+        }
+        return m;
     }
 }
 #endif
@@ -940,7 +956,7 @@ template <class A, std::size_t K, std::size_t L, class M>
 [[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette,
                                              const BlockInfluences<K, L, A>& v) noexcept {
 #if DUALQUAT_SKIN_LANES
-    if constexpr (std::is_same_v<A, float>) {
+    if constexpr (std::is_floating_point_v<A>) {
         return lbs_columns(palette, v);
     } else
 #endif
@@ -955,11 +971,10 @@ template <class A, std::size_t K, std::size_t L, class M>
 template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    // Float runs one vertex at a time with the blended matrix's columns in registers
-    // (lbs_columns()), double in lanes.
-    skin_loop<K, std::is_same_v<T, double>, false>(
-        inf, in, out, bones, n,
-        [palette](const auto& v) DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
+    // One vertex at a time with the blended matrix's columns in registers (lbs_columns()).
+    skin_loop<K, false, false>(inf, in, out, bones, n,
+                               [palette](const auto& v)
+                                   DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
