@@ -311,15 +311,22 @@ namespace lanes {
 namespace simd = ::dualquat::detail::simd;
 using Reg4 = simd::reg_t<float, 16>;
 
-/// 8 vertices per block with AVX (one 32-byte register per value), else 4 (SSE).
+/// 32-byte registers with AVX, else 16 (SSE). A lane value spans `regs` of them: 8 float
+/// vertices a block either way (4 double with AVX, 2 x 2 with SSE). With SSE two registers
+/// side by side: two independent chains of the formula, interleaved in the code, where one would
+/// keep the CPU waiting (measured: 6 % less time in float, 20 % in double; three registers were
+/// slower, the 16 SSE registers spilling).
 #if defined(__AVX__)
 inline constexpr std::size_t bytes = 32;
+inline constexpr std::size_t regs = 1;
 #else
 inline constexpr std::size_t bytes = 16;
+inline constexpr std::size_t regs = 2;
 #endif
-using Pack = simd::Pack<float, bytes, 1>;
+using Pack = simd::Pack<float, bytes, regs>;
 using Reg = simd::reg_t<float, bytes>;
-inline constexpr std::size_t count = bytes / sizeof(float);
+inline constexpr std::size_t per_reg = bytes / sizeof(float);
+inline constexpr std::size_t count = regs * per_reg;
 
 [[nodiscard]] DUALQUAT_INLINE Reg4 load4(const float* p) noexcept {
     Reg4 r;
@@ -369,33 +376,44 @@ template <class R>
     }
 }
 
-/// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane.
+/// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane, register
+/// by register.
 template <class RowOf>
-[[nodiscard]] DUALQUAT_INLINE std::array<Reg, 4> columns(const RowOf& row) noexcept {
+[[nodiscard]] DUALQUAT_INLINE std::array<Pack, 4> columns(const RowOf& row) noexcept {
+    std::array<Pack, 4> out{};
+    simd::each<regs>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        const auto in = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            const std::size_t o = k * per_reg + l;
 #if defined(__AVX__)
-    const auto both = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
-        return Reg(__builtin_shufflevector(row(l), row(l + 4), 0, 1, 2, 3, 4, 5, 6, 7));
-    };
-    return transpose(both(0), both(1), both(2), both(3));
+            return Reg(__builtin_shufflevector(row(o), row(o + 4), 0, 1, 2, 3, 4, 5, 6, 7));
 #else
-    return transpose(row(0), row(1), row(2), row(3));
+            return row(o);
 #endif
+        };
+        const std::array<Reg, 4> c = transpose(in(0), in(1), in(2), in(3));
+        for (std::size_t q = 0; q < 4; ++q) {
+            out[q].p[k] = c[q];
+        }
+    });
+    return out;
 }
 /// The inverse: row l of the result = (c0[l], c1[l], c2[l], c3[l]), passed to put(l, row).
 template <class Put>
-DUALQUAT_INLINE void rows(const Reg& c0, const Reg& c1, const Reg& c2, const Reg& c3,
+DUALQUAT_INLINE void rows(const Pack& c0, const Pack& c1, const Pack& c2, const Pack& c3,
                           const Put& put) noexcept {
-    const std::array<Reg, 4> t = transpose(c0, c1, c2, c3);
-    for (std::size_t l = 0; l < 4; ++l) {
+    simd::each<regs>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        const std::array<Reg, 4> t = transpose(c0.p[k], c1.p[k], c2.p[k], c3.p[k]);
+        const std::size_t o = k * per_reg;
+        for (std::size_t l = 0; l < 4; ++l) {
 #if defined(__AVX__)
-        put(l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
-        put(l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
+            put(o + l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
+            put(o + l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
 #else
-        put(l, t[l]);
+            put(o + l, t[l]);
 #endif
-    }
+        }
+    });
 }
-[[nodiscard]] DUALQUAT_INLINE Pack pack(const Reg& r) noexcept { return {{r}}; }
 
 }  // namespace lanes
 
@@ -406,7 +424,6 @@ struct Lanes<lanes::Pack> {
     static constexpr std::size_t count = lanes::count;
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
-        using lanes::pack;
         const auto at = [&](std::size_t offset) DUALQUAT_LAMBDA_INLINE {
             return lanes::columns([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
                 return lanes::load4(static_cast<const float*>(static_cast<const void*>(ptr_of(l))) +
@@ -415,16 +432,14 @@ struct Lanes<lanes::Pack> {
         };
         if constexpr (std::is_same_v<P, Quaternion<float>>) {
             const auto r = at(0);
-            return Quaternion<A>{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])};
+            return Quaternion<A>{r[0], r[1], r[2], r[3]};
         } else if constexpr (std::is_same_v<P, DualQuaternion<float>>) {
             const auto r = at(0), d = at(4);  // (w, x, y, z) of the real and the dual part
-            return DualQuaternion<A>{{pack(r[0]), pack(r[1]), pack(r[2]), pack(r[3])},
-                                     {pack(d[0]), pack(d[1]), pack(d[2]), pack(d[3])}};
+            return DualQuaternion<A>{{r[0], r[1], r[2], r[3]}, {d[0], d[1], d[2], d[3]}};
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<float>>);
             const auto a = at(0), b = at(4), c = at(5);  // elements 0..3, 4..7, 5..8
-            return Matrix3x3<A>{pack(a[0]), pack(a[1]), pack(a[2]), pack(a[3]), pack(b[0]),
-                                pack(b[1]), pack(b[2]), pack(b[3]), pack(c[3])};
+            return Matrix3x3<A>{a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[3]};
         }
     }
     [[nodiscard]] static DUALQUAT_INLINE Vector3<A> load(const Vec3Stream<float>& s,
@@ -436,39 +451,52 @@ struct Lanes<lanes::Pack> {
             const float* v = element(s.data, s.stride, i + l);
             return wide && l + 1 < count ? lanes::load4(v) : lanes::load3(v);
         });
-        return {lanes::pack(c[0]), lanes::pack(c[1]), lanes::pack(c[2])};
+        return {c[0], c[1], c[2]};
     }
     static DUALQUAT_INLINE void store(const Vec3Out<float>& s, std::size_t i,
                                       const Vector3<A>& x) noexcept {
         // 12 bytes a vertex: what lies after z (a glTF tangent's w, another stream) is kept.
-        lanes::rows(x.x.p[0], x.y.p[0], x.z.p[0], x.z.p[0],
+        lanes::rows(x.x, x.y, x.z, x.z,
                     [&](std::size_t l, const lanes::Reg4& r) DUALQUAT_LAMBDA_INLINE {
                         lanes::store3(element(s.data, s.stride, i + l), r);
                     });
     }
 };
 
-/// Double meshes: one vertex per lane of a register as for float (2 with SSE, 4 with AVX), the
+/// Double meshes: one vertex per lane as for float (4 a block: two SSE registers or one AVX), the
 /// values moved in and out element by element (two to four loads make a register: no
 /// transposition pays for doubles).
 namespace lanes {
-using PackD = simd::Pack<double, bytes, 1>;
+using PackD = simd::Pack<double, bytes, regs>;
 
-/// Lane l of the result: at(l)[e] for l in L (the lanes beyond are 0).
-template <class T, std::size_t W, class At, std::size_t... L>
-[[nodiscard]] DUALQUAT_INLINE simd::Pack<T, W, 1> gather(
-    const At& at, std::size_t e, std::index_sequence<L...> /*lanes*/) noexcept {
-    return {{simd::reg_t<T, W>{at(L)[e]...}}};
+/// Lane l of register k: at(k * per + l)[e] for l in L (lanes beyond the at() given are 0).
+template <class R, std::size_t per, class At, std::size_t... L>
+[[nodiscard]] DUALQUAT_INLINE R gather_reg(const At& at, std::size_t e, std::size_t k,
+                                           std::index_sequence<L...> /*lanes*/) noexcept {
+    return R{at(k * per + L)[e]...};
+}
+/// Lane l of the result: at(l)[e] for l < n.
+template <class P, std::size_t n, class At>
+[[nodiscard]] DUALQUAT_INLINE P gather(const At& at, std::size_t e) noexcept {
+    constexpr std::size_t per = P::lanes_per_reg;
+    P r{};
+    simd::each<P::size / per>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        r.p[k] = gather_reg<typename P::R, per>(
+            at, e, k,
+            std::make_index_sequence<(n > k * per ? (n - k * per < per ? n - k * per : per)
+                                                  : 0)>{});
+    });
+    return r;
 }
 }  // namespace lanes
 
 template <>
 struct Lanes<lanes::PackD> {
     using A = lanes::PackD;
-    static constexpr std::size_t count = lanes::bytes / sizeof(double);
+    static constexpr std::size_t count = A::size;
     template <class At>
     [[nodiscard]] static DUALQUAT_INLINE A gather(const At& at, std::size_t e) noexcept {
-        return lanes::gather<double, lanes::bytes>(at, e, std::make_index_sequence<count>{});
+        return lanes::gather<A, count>(at, e);
     }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
@@ -496,9 +524,10 @@ struct Lanes<lanes::PackD> {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t l = 0; l < count; ++l) {
             double* v = element(s.data, s.stride, i + l);
-            v[0] = x.x.p[0][l];
-            v[1] = x.y.p[0][l];
-            v[2] = x.z.p[0][l];
+            constexpr std::size_t per = A::lanes_per_reg;
+            v[0] = x.x.p[l / per][l % per];
+            v[1] = x.y.p[l / per][l % per];
+            v[2] = x.z.p[l / per][l % per];
         }
     }
 };
@@ -512,11 +541,11 @@ using lane_pack_t = std::conditional_t<std::is_same_v<T, float>, lanes::Pack, la
 /// same choice as for one vertex (the first of the largest |w_j|, compared as floating-point
 /// numbers, which for weights >= 0 is the order of their bits), without a branch or a
 /// per-vertex dependency chain.
-template <bool Pivot, std::size_t K, std::size_t L, class I, class T, std::size_t W>
+template <bool Pivot, std::size_t K, std::size_t L, class I, class T, std::size_t W, std::size_t R>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
-                                     BlockInfluences<K, L, lanes::simd::Pack<T, W, 1>>& v) {
+                                     BlockInfluences<K, L, lanes::simd::Pack<T, W, R>>& v) {
     namespace simd = lanes::simd;
-    using P = simd::Pack<T, W, 1>;
+    using P = simd::Pack<T, W, R>;
     const auto weights = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
         return element(inf.weights, inf.weight_stride, i + l);
     };
@@ -531,34 +560,37 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     if constexpr (std::is_same_v<T, float> && K % 4 == 0) {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; j += 4) {
-            const std::array<lanes::Reg, 4> c = lanes::columns(
+            const std::array<P, 4> c = lanes::columns(
                 [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return lanes::load4(weights(l) + j); });
             DUALQUAT_SKIN_UNROLL
             for (std::size_t q = 0; q < 4; ++q) {
-                v.w[j + q] = lanes::pack(c[q]);
+                v.w[j + q] = c[q];
             }
         }
     } else {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; ++j) {
-            v.w[j] = lanes::gather<T, W>(weights, j, std::make_index_sequence<L>{});
+            v.w[j] = lanes::gather<P, L>(weights, j);
         }
     }
     if constexpr (Pivot) {
         using Bits = simd::reg_bits_t<T, W>;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
-        Bits pivot{};  // the influence, 0..K-1
+        Bits pivot[R]{};  // the influence, 0..K-1
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 1; j < K; ++j) {
             const P a = simd::abs(v.w[j]);
             const auto larger = a > pivot_w;
             pivot_w = simd::select(larger, a, pivot_w);
-            pivot = (larger.p[0] & static_cast<simd::bits_t<T>>(j)) | (pivot & ~larger.p[0]);
+            simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+                pivot[k] =
+                    (larger.p[k] & static_cast<simd::bits_t<T>>(j)) | (pivot[k] & ~larger.p[k]);
+            });
             total = total + v.w[j];
         }
         DUALQUAT_SKIN_UNROLL
         for (std::size_t l = 0; l < L; ++l) {
-            v.pivot_bone[l] = v.bone[pivot[l]][l];
+            v.pivot_bone[l] = v.bone[pivot[l / P::lanes_per_reg][l % P::lanes_per_reg]][l];
         }
         v.pivot_w = pivot_w;
         v.total = total;
@@ -867,6 +899,16 @@ template <class T>
 inline constexpr std::size_t row_bytes = 4 * sizeof(T) < bytes ? 4 * sizeof(T) : bytes;
 template <class T>
 using Row = simd::Pack<T, row_bytes<T>, 4 * sizeof(T) / row_bytes<T>>;
+/// The Row at p, register by register (one copy of all of them is kept in memory by GCC, then
+/// read back: a store and a load more per register).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE Row<T> load_row(const T* p) noexcept {
+    Row<T> r{};
+    simd::each<4 * sizeof(T) / row_bytes<T>>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+        std::memcpy(&r.p[k], p + k * (row_bytes<T> / sizeof(T)), sizeof r.p[k]);
+    });
+    return r;
+}
 /// Element e of a Row.
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE T at(const Row<T>& r, std::size_t e) noexcept {
@@ -909,10 +951,10 @@ template <std::size_t K, class M, class T>
                                                         const BlockInfluences<K, 1, T>& v,
                                                         std::size_t o) noexcept {
     using R = lanes::Row<T>;
-    R r = v.w[0] * lanes::simd::load<R>(palette[v.bone[0][0]].data() + o);
+    R r = v.w[0] * lanes::load_row(palette[v.bone[0][0]].data() + o);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        r = r + v.w[j] * lanes::simd::load<R>(palette[v.bone[j][0]].data() + o);
+        r = r + v.w[j] * lanes::load_row(palette[v.bone[j][0]].data() + o);
     }
     return r;
 }
@@ -991,8 +1033,8 @@ inline namespace DUALQUAT_ABI {
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
-/// rounding). Meshes run 8 float or 4 double vertices at a time in AVX lanes (4 or 2 in SSE
-/// lanes), the same formula.
+/// rounding). Meshes run 8 float or 4 double vertices at a time in SIMD lanes, the same
+/// formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
