@@ -15,6 +15,18 @@ elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     -Wno-c++98-compat-pedantic -Wno-padded -Wno-documentation-unknown-command)
 endif()
 add_test(NAME strict.user_translation_unit COMMAND dualquat_strict_user)
+# The same translation unit as an engine builds it, -O2 -march=x86-64-v3 (AVX2 and FMA, where
+# the batch kernels also dispatch to AVX-512): compiled only (the CPU running the tests need not
+# have AVX2), so a warning there breaks the build. GCC (Clang builds do not dispatch), not under
+# the sanitizers or -ffast-math (no dispatch; the sanitizers at -O2 take GCC very long).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
+   NOT CMAKE_CXX_FLAGS MATCHES "sanitize|fast-math")
+  add_library(dualquat_strict_user_v3 OBJECT strict/strict_user.cpp)
+  target_include_directories(dualquat_strict_user_v3 PRIVATE "${PROJECT_SOURCE_DIR}/include")
+  target_compile_features(dualquat_strict_user_v3 PRIVATE cxx_std_17)
+  target_compile_options(dualquat_strict_user_v3 PRIVATE -O2 -march=x86-64-v3 -Werror -Wall
+    -Wextra -Wpedantic -Wconversion -Wshadow -Wfloat-equal -Wdouble-promotion -Wold-style-cast)
+endif()
 
 # ---- the README's function table names every public function (tools/check_function_table.py).
 find_package(Python3 COMPONENTS Interpreter QUIET)

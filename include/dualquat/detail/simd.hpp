@@ -299,10 +299,16 @@ template <class M>
 
 template <class R>
 DUALQUAT_INLINE void reg_opaque(R& x) noexcept {
-    // GCC checks the constraint where the function is inlined: in a wider target's function a
-    // wider register is one register. (Clang checks it here; its builds do not dispatch.)
     if constexpr (sizeof(R) == 64) {
+#if defined(__AVX512F__)
         __asm__("" : "+v"(x));
+#else
+        // Below -mavx512f only the dispatch target (DUALQUAT_DISPATCH, batch.hpp) has 64-byte
+        // registers, and it is compiled without contraction and without -ffast-math: nothing
+        // to keep from the optimizer there (with -mfma, GCC warns that a 64-byte operand does
+        // not match the constraint, even inside that target).
+        static_cast<void>(x);
+#endif
     } else {
         __asm__("" : "+x"(x));
     }
@@ -583,7 +589,11 @@ template <class P>
                 static_cast<const void*>(p + i * P::lanes_per_reg)));
         });
     } else {
-        std::memcpy(static_cast<void*>(r.p), p, sizeof r.p);
+        // Register by register: GCC keeps a copy of several made by one memcpy in memory (a
+        // store and a load more per register).
+        each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+            std::memcpy(static_cast<void*>(&r.p[i]), p + i * P::lanes_per_reg, sizeof r.p[i]);
+        });
     }
     return r;
 }
@@ -595,7 +605,9 @@ DUALQUAT_INLINE void store(T* p, const Pack<T, W, K>& v) noexcept {
                       v.p[i]);
         });
     } else {
-        std::memcpy(p, static_cast<const void*>(v.p), sizeof v.p);
+        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+            std::memcpy(p + i * (W / sizeof(T)), static_cast<const void*>(&v.p[i]), sizeof v.p[i]);
+        });
     }
 }
 
