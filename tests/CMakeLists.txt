@@ -89,15 +89,17 @@ _dq_add_test_executable(dualquat_tests_nosimd
 target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS DUALQUAT_NO_SIMD)
 doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
 
-# ---- the runtime dispatch (DUALQUAT_DISPATCH: GCC, x86-64, optimizing): the batch suite built
-# with -O2, where the pair kernels run AVX-512 or AVX2 registers on a CPU that has them; its
-# batch = scalar tests then hold them to the bits of the scalar functions (baseline code).
+# ---- the runtime dispatch (DUALQUAT_DISPATCH: GCC, x86-64, optimizing): the batch and skinning
+# suites built with -O2, where the pair kernels and the skinning blocks run AVX-512 registers on
+# a CPU that has them; their batch = scalar tests (for skinning: every vertex of a mesh gets the
+# bits of that vertex skinned alone) then hold them to the bits of the baseline code.
 # Not under the sanitizers: there one file of it at -O2 took GCC over 20 minutes and 7 GB (the
 # kernels inlined twice, instrumented); under -ffast-math the build does not dispatch, the tests
 # still run.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
    NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
-  _dq_add_test_executable(dualquat_tests_dispatch test_batch.cpp test_dispatch.cpp)
+  _dq_add_test_executable(dualquat_tests_dispatch test_batch.cpp test_dispatch.cpp
+    test_skinning.cpp)
   target_compile_definitions(dualquat_tests_dispatch PRIVATE DUALQUAT_ASSERT_THROWS)
   target_compile_options(dualquat_tests_dispatch PRIVATE -O2)
   doctest_discover_tests(dualquat_tests_dispatch TEST_PREFIX "dispatch." PROPERTIES LABELS unit)

@@ -412,25 +412,16 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
 #if DUALQUAT_DISPATCH
 // The dispatch target: pair_loop_body() for AVX-512's registers (32 of them: two interleaved for
 // the screw kernels, as at -mavx512f), in a function compiled for that instruction set, without
-// contraction (the baseline's bits), run by dispatched_pair_loop() where the CPU has it. Only
-// this function and what it inlines contain wider instructions (tests/abi checks that nothing
-// else reachable from baseline code does). No AVX2 target yet (docs/performance.md has what it
-// would gain).
-/// @cond INTERNAL
-#define DUALQUAT_TARGET_AVX512 \
-    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
-/// @endcond
+// contraction (the baseline's bits; DUALQUAT_TARGET_AVX512, detail/simd.hpp), run by
+// dispatched_pair_loop() where the CPU has it. Only this function and what it inlines contain
+// wider instructions (tests/abi checks that nothing else reachable from baseline code does). No
+// AVX2 target yet (docs/performance.md has what it would gain).
 template <bool PerElement, class Op, class In, class Out, class T>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, const In& a,
                                                                const In& b, const T* t,
                                                                const Out& out, std::size_t n) {
     using V = std::conditional_t<Op::screw, simd::Pack<T, 64, 2>, simd::Pack<T, 64, 1>>;
     pair_loop_body<V, PerElement>(op, a, b, t, out, n);
-}
-/// Whether this CPU has the dispatch target (its features as libgcc read them at start-up).
-[[nodiscard]] inline bool cpu_has_avx512() noexcept {
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
 }
 /// DLB on float pose arrays dispatches up to this many elements (8 MiB an array): up to there
 /// the wide loop measured faster than the baseline's, over 10^6 elements (bound by memory)

@@ -311,22 +311,15 @@ namespace lanes {
 namespace simd = ::dualquat::detail::simd;
 using Reg4 = simd::reg_t<float, 16>;
 
-/// 32-byte registers with AVX, else 16 (SSE). A lane value spans `regs` of them: 8 float
-/// vertices a block either way (4 double with AVX, 2 x 2 with SSE). With SSE two registers
-/// side by side: two independent chains of the formula, interleaved in the code, where one would
-/// keep the CPU waiting (measured: 6 % less time in float, 20 % in double; three registers were
-/// slower, the 16 SSE registers spilling).
+/// A block's registers are W bytes: 32 with AVX (a build with -mavx, or the dispatch target
+/// below), else 16 (SSE). A lane value spans R of them (PackOf<T, W, R>).
 #if defined(__AVX__)
-inline constexpr std::size_t bytes = 32;
-inline constexpr std::size_t regs = 1;
+inline constexpr std::size_t bytes = 32;  // the compile-time target's
 #else
 inline constexpr std::size_t bytes = 16;
-inline constexpr std::size_t regs = 2;
 #endif
-using Pack = simd::Pack<float, bytes, regs>;
-using Reg = simd::reg_t<float, bytes>;
-inline constexpr std::size_t per_reg = bytes / sizeof(float);
-inline constexpr std::size_t count = regs * per_reg;
+template <class T, std::size_t W, std::size_t R>
+using PackOf = simd::Pack<T, W, R>;
 
 [[nodiscard]] DUALQUAT_INLINE Reg4 load4(const float* p) noexcept {
     Reg4 r;
@@ -378,17 +371,20 @@ template <class R>
 
 /// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane, register
 /// by register.
-template <class RowOf>
-[[nodiscard]] DUALQUAT_INLINE std::array<Pack, 4> columns(const RowOf& row) noexcept {
-    std::array<Pack, 4> out{};
-    simd::each<regs>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+template <std::size_t W, std::size_t R, class RowOf>
+[[nodiscard]] DUALQUAT_INLINE std::array<PackOf<float, W, R>, 4> columns(
+    const RowOf& row) noexcept {
+    using Reg = simd::reg_t<float, W>;
+    constexpr std::size_t per_reg = W / sizeof(float);
+    std::array<PackOf<float, W, R>, 4> out{};
+    simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
         const auto in = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
             const std::size_t o = k * per_reg + l;
-#if defined(__AVX__)
-            return Reg(__builtin_shufflevector(row(o), row(o + 4), 0, 1, 2, 3, 4, 5, 6, 7));
-#else
-            return row(o);
-#endif
+            if constexpr (W == 32) {
+                return Reg(__builtin_shufflevector(row(o), row(o + 4), 0, 1, 2, 3, 4, 5, 6, 7));
+            } else {
+                return row(o);
+            }
         };
         const std::array<Reg, 4> c = transpose(in(0), in(1), in(2), in(3));
         for (std::size_t q = 0; q < 4; ++q) {
@@ -398,34 +394,36 @@ template <class RowOf>
     return out;
 }
 /// The inverse: row l of the result = (c0[l], c1[l], c2[l], c3[l]), passed to put(l, row).
-template <class Put>
-DUALQUAT_INLINE void rows(const Pack& c0, const Pack& c1, const Pack& c2, const Pack& c3,
+template <std::size_t W, std::size_t R, class Put>
+DUALQUAT_INLINE void rows(const PackOf<float, W, R>& c0, const PackOf<float, W, R>& c1,
+                          const PackOf<float, W, R>& c2, const PackOf<float, W, R>& c3,
                           const Put& put) noexcept {
-    simd::each<regs>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+    using Reg = simd::reg_t<float, W>;
+    simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
         const std::array<Reg, 4> t = transpose(c0.p[k], c1.p[k], c2.p[k], c3.p[k]);
-        const std::size_t o = k * per_reg;
+        const std::size_t o = k * (W / sizeof(float));
         for (std::size_t l = 0; l < 4; ++l) {
-#if defined(__AVX__)
-            put(o + l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
-            put(o + l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
-#else
-            put(o + l, t[l]);
-#endif
+            if constexpr (W == 32) {
+                put(o + l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
+                put(o + l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
+            } else {
+                put(o + l, t[l]);
+            }
         }
     });
 }
 
 }  // namespace lanes
 
-/// A block of lanes::count vertices, one per lane of lanes::Pack (float).
-template <>
-struct Lanes<lanes::Pack> {
-    using A = lanes::Pack;
-    static constexpr std::size_t count = lanes::count;
+/// A block of 8 float vertices, one per lane of the pack.
+template <std::size_t W, std::size_t R>
+struct Lanes<lanes::PackOf<float, W, R>> {
+    using A = lanes::PackOf<float, W, R>;
+    static constexpr std::size_t count = A::size;
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
         const auto at = [&](std::size_t offset) DUALQUAT_LAMBDA_INLINE {
-            return lanes::columns([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            return lanes::columns<W, R>([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
                 return lanes::load4(static_cast<const float*>(static_cast<const void*>(ptr_of(l))) +
                                     offset);
             });
@@ -447,7 +445,7 @@ struct Lanes<lanes::Pack> {
         // 16 bytes from each vertex but the block's last (the 4 after z are the next vertex's
         // or between vertices, inside the stream), when the stride leaves room for them.
         const bool wide = s.stride >= 3 * sizeof(float);
-        const auto c = lanes::columns([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+        const auto c = lanes::columns<W, R>([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
             const float* v = element(s.data, s.stride, i + l);
             return wide && l + 1 < count ? lanes::load4(v) : lanes::load3(v);
         });
@@ -456,10 +454,10 @@ struct Lanes<lanes::Pack> {
     static DUALQUAT_INLINE void store(const Vec3Out<float>& s, std::size_t i,
                                       const Vector3<A>& x) noexcept {
         // 12 bytes a vertex: what lies after z (a glTF tangent's w, another stream) is kept.
-        lanes::rows(x.x, x.y, x.z, x.z,
-                    [&](std::size_t l, const lanes::Reg4& r) DUALQUAT_LAMBDA_INLINE {
-                        lanes::store3(element(s.data, s.stride, i + l), r);
-                    });
+        lanes::rows<W, R>(x.x, x.y, x.z, x.z,
+                          [&](std::size_t l, const lanes::Reg4& r) DUALQUAT_LAMBDA_INLINE {
+                              lanes::store3(element(s.data, s.stride, i + l), r);
+                          });
     }
 };
 
@@ -467,7 +465,6 @@ struct Lanes<lanes::Pack> {
 /// values moved in and out element by element (two to four loads make a register: no
 /// transposition pays for doubles).
 namespace lanes {
-using PackD = simd::Pack<double, bytes, regs>;
 
 /// Lane l of register k: at(k * per + l)[e] for l in L (lanes beyond the at() given are 0).
 template <class R, std::size_t per, class At, std::size_t... L>
@@ -490,9 +487,9 @@ template <class P, std::size_t n, class At>
 }
 }  // namespace lanes
 
-template <>
-struct Lanes<lanes::PackD> {
-    using A = lanes::PackD;
+template <std::size_t W, std::size_t R>
+struct Lanes<lanes::PackOf<double, W, R>> {
+    using A = lanes::PackOf<double, W, R>;
     static constexpr std::size_t count = A::size;
     template <class At>
     [[nodiscard]] static DUALQUAT_INLINE A gather(const At& at, std::size_t e) noexcept {
@@ -532,10 +529,6 @@ struct Lanes<lanes::PackD> {
     }
 };
 
-/// The lane type of a block of T vertices.
-template <class T>
-using lane_pack_t = std::conditional_t<std::is_same_v<T, float>, lanes::Pack, lanes::PackD>;
-
 /// A block of vertices in lanes: the indices clamped one by one, the weights moved into lanes (in
 /// float by transpositions of four per vertex where k is 4 or 8), then the pivot in lanes: the
 /// same choice as for one vertex (the first of the largest |w_j|, compared as floating-point
@@ -560,7 +553,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     if constexpr (std::is_same_v<T, float> && K % 4 == 0) {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; j += 4) {
-            const std::array<P, 4> c = lanes::columns(
+            const std::array<P, 4> c = lanes::columns<W, R>(
                 [&](std::size_t l) DUALQUAT_LAMBDA_INLINE { return lanes::load4(weights(l) + j); });
             DUALQUAT_SKIN_UNROLL
             for (std::size_t q = 0; q < 4; ++q) {
@@ -826,19 +819,21 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     }
 }
 
-/// Every vertex through skin_block(): with Blocks, a block of Lanes<lane_pack_t<T>>::count at a
-/// time (the same formulas in SIMD lanes), the rest one vertex at a time. make is generic over the
-/// lane type; Pivot: it reads the pivot and the sum of the weights.
+/// Every vertex through skin_block(): with Blocks, a block of vertices at a time in lanes of R
+/// W-byte registers a value (the same formulas in SIMD lanes), the rest one vertex at a time.
+/// make is generic over the lane type; Pivot: it reads the pivot and the sum of the weights.
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
-template <std::size_t K, bool Blocks, bool Pivot, class T, class I, class Make>
-void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
-               std::size_t bones, std::size_t n, const Make& make) {
+template <std::size_t K, bool Blocks, bool Pivot, std::size_t W, std::size_t R, class T, class I,
+          class Make>
+DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<T> in,
+                                    const SkinOutput<T> out, std::size_t bones, std::size_t n,
+                                    const Make& make) {
     const Present has = present(in, out);
     std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
     if constexpr (Blocks) {
-        using P = lane_pack_t<T>;
+        using P = lanes::PackOf<T, W, R>;
         constexpr std::size_t lanes = Lanes<P>::count;
         blocks_end = n - n % lanes;
         for (std::size_t i = 0; i < blocks_end; i += lanes) {
@@ -851,11 +846,54 @@ void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutp
     }
 }
 
+#if DUALQUAT_DISPATCH && DUALQUAT_SKIN_LANES
+/// The runtime dispatch of the blocks (config.hpp, DUALQUAT_DISPATCH): skin_loop_body() with
+/// AVX's 32-byte registers (as an -mavx build's blocks), in the batch kernels' dispatch target
+/// (AVX-512 without contraction: the baseline's bits), run by skin_loop() where the build is
+/// below AVX and the CPU has AVX-512. Only this function and what it inlines contain AVX
+/// instructions. (The same function compiled for AVX2 alone ran slower than the SSE2 loop on
+/// an AMD Zen 5, and 1.6x the time of an -mavx2 build's loop of the same instructions, for a
+/// reason not found: not taken.)
+template <std::size_t K, bool Pivot, class T, class I, class Make>
+DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<I, T> inf,
+                                                               const SkinInput<T> in,
+                                                               const SkinOutput<T> out,
+                                                               std::size_t bones, std::size_t n,
+                                                               const Make& make) {
+    skin_loop_body<K, true, Pivot, 32, 1>(inf, in, out, bones, n, make);
+}
+#endif
+
+/// skin_loop_body() in the dispatch target where it runs, else with the compile-time target's
+/// registers: with AVX one 32-byte register a value (8 float vertices a block, 4 double), with
+/// SSE SseRegs 16-byte registers side by side: independent chains of the formula, interleaved in
+/// the code, where one would keep the CPU waiting (measured: two made DQS take 6 % less time in
+/// float and 20 % in double, three were slower, the 16 SSE registers spilling; the two-phase
+/// DQS, with a 3x3 matrix more to hold, was 8 % slower with two).
+template <std::size_t K, bool Blocks, bool Pivot, std::size_t SseRegs, class T, class I, class Make>
+void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
+               std::size_t bones, std::size_t n, const Make& make) {
+#if DUALQUAT_SKIN_LANES
+#if DUALQUAT_DISPATCH
+    if constexpr (Blocks && lanes::bytes < 32) {
+        if (::dualquat::detail::cpu_has_avx512()) {
+            skin_loop_avx512<K, Pivot>(inf, in, out, bones, n, make);
+            return;
+        }
+    }
+#endif
+    skin_loop_body<K, Blocks, Pivot, lanes::bytes, lanes::bytes == 16 ? SseRegs : 1>(
+        inf, in, out, bones, n, make);
+#else
+    skin_loop_body<K, Blocks, Pivot, 0, 0>(inf, in, out, bones, n, make);
+#endif
+}
+
 template <std::size_t K, class T, class I>
 void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                   const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
                   std::size_t n) {
-    skin_loop<K, true, true>(
+    skin_loop<K, true, true, 2>(
         inf, in, out, bones, n, [palette](const auto& v) DUALQUAT_LAMBDA_INLINE {
             return DqMap<std::remove_cv_t<std::remove_reference_t<decltype(v.total)>>>{
                 block_pose(palette, v)};
@@ -885,10 +923,10 @@ template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                          const Influences<I, T>& inf, const SkinInput<T>& in,
                          const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K, true, true>(inf, in, out, bones, n,
-                             [rigid, scale_shear](const auto& v) DUALQUAT_LAMBDA_INLINE {
-                                 return block_scaled(rigid, scale_shear, v);
-                             });
+    skin_loop<K, true, true, 1>(inf, in, out, bones, n,
+                                [rigid, scale_shear](const auto& v) DUALQUAT_LAMBDA_INLINE {
+                                    return block_scaled(rigid, scale_shear, v);
+                                });
 }
 
 #if DUALQUAT_SKIN_LANES
@@ -1014,9 +1052,9 @@ template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
     // One vertex at a time with the blended matrix's columns in registers (lbs_columns()).
-    skin_loop<K, false, false>(inf, in, out, bones, n,
-                               [palette](const auto& v)
-                                   DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
+    skin_loop<K, false, false, 1>(inf, in, out, bones, n,
+                                  [palette](const auto& v)
+                                      DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail

@@ -872,6 +872,22 @@ template <class V>
 }
 
 }  // namespace simd
+
+#if DUALQUAT_DISPATCH
+/// @cond INTERNAL
+// The one dispatch target (config.hpp, DUALQUAT_DISPATCH) of the batch and skinning kernels:
+// AVX-512 without contraction into fused multiply-adds, so that the results are the baseline's
+// bits.
+#define DUALQUAT_TARGET_AVX512 \
+    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
+/// @endcond
+/// Whether this CPU has the dispatch target (its features as libgcc read them at start-up).
+[[nodiscard]] inline bool cpu_has_avx512() noexcept {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+}
+#endif
+
 }  // namespace DUALQUAT_ABI
 }  // namespace dualquat::detail
 
