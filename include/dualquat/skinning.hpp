@@ -869,7 +869,7 @@ DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<
 /// SSE SseRegs 16-byte registers side by side: independent chains of the formula, interleaved in
 /// the code, where one would keep the CPU waiting (measured: two made DQS take 6 % less time in
 /// float and 20 % in double, three were slower, the 16 SSE registers spilling; the two-phase
-/// DQS, with a 3x3 matrix more to hold, was 8 % slower with two).
+/// DQS, with a 3x3 matrix more to hold, keeps one: two were not measured faster).
 template <std::size_t K, bool Blocks, bool Pivot, std::size_t SseRegs, class T, class I, class Make>
 void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
                std::size_t bones, std::size_t n, const Make& make) {
