@@ -68,7 +68,9 @@
 /// @brief 1 where the batch kernels choose their registers at run time (not to be defined by
 /// users): a build for an older instruction set (the SSE2 of plain -O2) runs `batch::sclerp`,
 /// `seplerp`, `kenlerp` and `dlb` (on component arrays, and on float pose arrays up to 2^18
-/// elements) with AVX-512 registers on a CPU that has them: the same formulas compiled a second time inside a function with a target
+/// elements) with AVX-512 registers on a CPU that has them, and the blocks of
+/// `batch::skin_dq` and `skin_dq_scaled` with its 32-byte registers (builds below -mavx): the
+/// same formulas compiled a second time inside a function with a target
 /// attribute, without contraction into fused multiply-adds, so that the results are the
 /// baseline's bits. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`: only then are the
 /// kernels inlined into that function), without -ffast-math, below -mavx512f. Define
