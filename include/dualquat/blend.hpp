@@ -17,11 +17,10 @@
 /// domain; 8.3: the mean and its convergence). Kavan, Collins, Žára, O'Sullivan, "Geometric Skinning with Approximate Dual
 /// Quaternion Blending", ACM TOG 27(4), 2008 (DLB and DIB).
 
-#include <algorithm>
+#include <array>  // std::size, std::data (also declared here; <iterator> costs a TU 3x as much)
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
-#include <iterator>
 #include <limits>
 #include <type_traits>
 
@@ -241,6 +240,11 @@ struct pose_scalar<DualQuaternion<T>> {
 template <class C>
 using container_scalar_t = typename pose_scalar<element_of<const C>>::type;
 
+/// The shorter of two lengths (the count used where the checks are off and they differ).
+[[nodiscard]] constexpr std::size_t shorter(std::size_t a, std::size_t b) noexcept {
+    return b < a ? b : a;
+}
+
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
 
@@ -296,7 +300,7 @@ template <class T>
     const scalar_t<T>* w = weights.begin();
     return detail::blend_at<T>([p](std::size_t i) { return p[i]; },
                                [w](std::size_t i) { return T(w[i]); },
-                               std::min(poses.size(), weights.size()));
+                               detail::shorter(poses.size(), weights.size()));
 }
 
 /// @brief blend() of two contiguous containers (std::vector, std::array, C arrays, spans) of
@@ -308,7 +312,7 @@ template <class Poses, class Weights, class T = detail::container_scalar_t<Poses
 [[nodiscard]] DualQuaternion<T> blend(const Poses& poses, const Weights& weights) {
     DUALQUAT_ASSERT(std::size(poses) == std::size(weights),
                     "blend: as many weights as poses are needed");
-    const std::size_t n = std::min<std::size_t>(std::size(poses), std::size(weights));
+    const std::size_t n = detail::shorter(std::size(poses), std::size(weights));
     return blend(n == 0 ? nullptr : std::data(poses), n == 0 ? nullptr : std::data(weights), n);
 }
 
@@ -358,9 +362,9 @@ template <class T>
     DUALQUAT_ASSERT(poses.size() == weights.size(), "mean: as many weights as poses are needed");
     const DualQuaternion<T>* p = poses.begin();
     const scalar_t<T>* w = weights.begin();
-    return detail::mean_at<T>([p](std::size_t i) { return p[i]; },
-                              [w](std::size_t i) { return T(w[i]); },
-                              std::min(poses.size(), weights.size()), T(tolerance), max_iterations);
+    return detail::mean_at<T>(
+        [p](std::size_t i) { return p[i]; }, [w](std::size_t i) { return T(w[i]); },
+        detail::shorter(poses.size(), weights.size()), T(tolerance), max_iterations);
 }
 
 /// @brief mean() of two contiguous containers. @pre as for the blend() of containers.
@@ -371,7 +375,7 @@ template <class Poses, class Weights, class T = detail::container_scalar_t<Poses
                                  int max_iterations = MeanDefaults<T>::max_iterations) {
     DUALQUAT_ASSERT(std::size(poses) == std::size(weights),
                     "mean: as many weights as poses are needed");
-    const std::size_t n = std::min<std::size_t>(std::size(poses), std::size(weights));
+    const std::size_t n = detail::shorter(std::size(poses), std::size(weights));
     return mean(n == 0 ? nullptr : std::data(poses), n == 0 ? nullptr : std::data(weights),
                 tolerance, max_iterations, n);
 }
