@@ -342,31 +342,49 @@ DUALQUAT_INLINE void store3(float* p, const Reg4& r) noexcept {
     p[2] = r[2];
 }
 
-/// The 4x4 transposition, per 16-byte half of a 32-byte register: lane l of out[c] is element c
-/// of row l (with AVX, the rows of lanes 0..3 and 4..7 in the halves of in[l % 4]). Its own
-/// inverse.
+/// Index i of a step of the 4x4 transposition in each 16-byte quarter of two n-float registers
+/// a, b (b's elements from n on): step 0 interleaves the low (High: high) pairs, a0 b0 a1 b1;
+/// step 1 joins them, a0 a1 b0 b1.
+template <int Step, bool High>
+[[nodiscard]] constexpr int transpose_index(std::size_t i, std::size_t n) noexcept {
+    const int q = static_cast<int>(i / 4 * 4) + (High ? 2 : 0);
+    const int b = static_cast<int>(n) + q;
+    const int k[2][4] = {{q, b, q + 1, b + 1}, {q, q + 1, b, b + 1}};
+    return k[Step][i % 4];
+}
+template <int Step, bool High, class R, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE R transpose_step(const R& a, const R& b,
+                                               std::index_sequence<I...> /*all*/) noexcept {
+    return __builtin_shufflevector(a, b, transpose_index<Step, High>(I, sizeof...(I))...);
+}
+/// The 4x4 transposition in each 16-byte quarter of a register: lane l of out[c] is element c of
+/// row l (with 32- or 64-byte registers, the rows of lanes 4q .. 4q + 3 in quarter q of
+/// in[l % 4]). Its own inverse.
 template <class R>
 [[nodiscard]] DUALQUAT_INLINE std::array<R, 4> transpose(const R& r0, const R& r1, const R& r2,
                                                          const R& r3) noexcept {
-    if constexpr (sizeof(R) == 32) {
-        const R t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);
-        const R t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);
-        const R t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
-        const R t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
-        return {__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13),
-                __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15),
-                __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13),
-                __builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15)};
+    constexpr auto all = std::make_index_sequence<sizeof(R) / sizeof(float)>{};
+    const R t0 = transpose_step<0, false>(r0, r1, all), t1 = transpose_step<0, true>(r0, r1, all);
+    const R t2 = transpose_step<0, false>(r2, r3, all), t3 = transpose_step<0, true>(r2, r3, all);
+    return {transpose_step<1, false>(t0, t2, all), transpose_step<1, true>(t0, t2, all),
+            transpose_step<1, false>(t1, t3, all), transpose_step<1, true>(t1, t3, all)};
+}
+
+/// The rows quarter(0), quarter(1), ... joined into one register of Q 16-byte quarters.
+template <std::size_t Q, std::size_t First = 0, class QuarterOf>
+[[nodiscard]] DUALQUAT_INLINE auto join(const QuarterOf& quarter) noexcept {
+    if constexpr (Q == 1) {
+        return quarter(First);
     } else {
-        const R t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);
-        const R t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
-        const R t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);
-        const R t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
-        return {__builtin_shufflevector(t0, t2, 0, 1, 4, 5),
-                __builtin_shufflevector(t0, t2, 2, 3, 6, 7),
-                __builtin_shufflevector(t1, t3, 0, 1, 4, 5),
-                __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
+        const auto lo = join<Q / 2, First>(quarter), hi = join<Q / 2, First + Q / 2>(quarter);
+        return simd::reg_join(lo, hi, std::make_index_sequence<4 * Q>{});
     }
+}
+/// Quarter q (four floats) of a register.
+template <std::size_t q, class R, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE Reg4 quarter(const R& r,
+                                           std::index_sequence<I...> /*0..3*/) noexcept {
+    return __builtin_shufflevector(r, r, static_cast<int>(4 * q + I)...);
 }
 
 /// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane, register
@@ -375,16 +393,13 @@ template <std::size_t W, std::size_t R, class RowOf>
 [[nodiscard]] DUALQUAT_INLINE std::array<PackOf<float, W, R>, 4> columns(
     const RowOf& row) noexcept {
     using Reg = simd::reg_t<float, W>;
-    constexpr std::size_t per_reg = W / sizeof(float);
+    constexpr std::size_t per_reg = W / sizeof(float), Q = W / 16;
     std::array<PackOf<float, W, R>, 4> out{};
     simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
         const auto in = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
-            const std::size_t o = k * per_reg + l;
-            if constexpr (W == 32) {
-                return Reg(__builtin_shufflevector(row(o), row(o + 4), 0, 1, 2, 3, 4, 5, 6, 7));
-            } else {
-                return row(o);
-            }
+            return Reg(join<Q>([&](std::size_t q) DUALQUAT_LAMBDA_INLINE {
+                return row(k * per_reg + l + 4 * q);
+            }));
         };
         const std::array<Reg, 4> c = transpose(in(0), in(1), in(2), in(3));
         for (std::size_t q = 0; q < 4; ++q) {
@@ -403,12 +418,9 @@ DUALQUAT_INLINE void rows(const PackOf<float, W, R>& c0, const PackOf<float, W, 
         const std::array<Reg, 4> t = transpose(c0.p[k], c1.p[k], c2.p[k], c3.p[k]);
         const std::size_t o = k * (W / sizeof(float));
         for (std::size_t l = 0; l < 4; ++l) {
-            if constexpr (W == 32) {
-                put(o + l, Reg4(__builtin_shufflevector(t[l], t[l], 0, 1, 2, 3)));
-                put(o + l + 4, Reg4(__builtin_shufflevector(t[l], t[l], 4, 5, 6, 7)));
-            } else {
-                put(o + l, t[l]);
-            }
+            simd::each<W / 16>([&](auto q) DUALQUAT_LAMBDA_INLINE {
+                put(o + l + 4 * q, quarter<q>(t[l], std::make_index_sequence<4>{}));
+            });
         }
     });
 }
@@ -853,7 +865,8 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
 /// below AVX and the CPU has AVX-512. Only this function and what it inlines contain AVX
 /// instructions. (The same function compiled for AVX2 alone ran slower than the SSE2 loop on
 /// an AMD Zen 5, and 1.6x the time of an -mavx2 build's loop of the same instructions, for a
-/// reason not found: not taken.)
+/// reason not found; with 64-byte registers it was no faster in float, slower in double: neither
+/// taken.)
 template <std::size_t K, bool Pivot, class T, class I, class Make>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<I, T> inf,
                                                                const SkinInput<T> in,
