@@ -8,7 +8,9 @@
 // sign. Weights need not sum to 1; at least one > 0.
 //
 //   b = sum_j w_j s_j zeta_j,  s_j = sign(r_j . r_p) (+1 at 0), p = the first largest weight
-//   c = b / |b_r|;  x' = x + 2 (v x (v x x + w x + v_d) + w v_d - w_d v);  n' = n + 2 v x (v x n + w n)
+//   k = 2 / |b_r|^2;  x' = x + k (v x (v x x + w x + v_d) + w v_d - w_d v);  n' = n + k v x (v x n + w n)
+//   (v, w, v_d, w_d of b: the transform of b / |b_r| without a square root; one effective
+//   influence: b = that bone, k = 2)
 //
 // Include this text after the #version and precision lines.
 
@@ -20,9 +22,10 @@ void dq_skin_pivot(vec4 weights, out int pivot) {
     if (weights.w > best) { pivot = 3; }
 }
 
-// The vertex's blended pose (c_real, c_dual) from its 4 bones.
+// The vertex's blended pose (b_real, b_dual, not normalized) and its k from its 4 bones.
 void dq_skin_pose(vec4 real0, vec4 dual0, vec4 real1, vec4 dual1, vec4 real2, vec4 dual2,
-                  vec4 real3, vec4 dual3, vec4 weights, out vec4 c_real, out vec4 c_dual) {
+                  vec4 real3, vec4 dual3, vec4 weights, out vec4 b_real, out vec4 b_dual,
+                  out float k) {
     int p;
     dq_skin_pivot(weights, p);
     vec4 rp = p == 0 ? real0 : p == 1 ? real1 : p == 2 ? real2 : real3;
@@ -34,20 +37,20 @@ void dq_skin_pose(vec4 real0, vec4 dual0, vec4 real1, vec4 dual1, vec4 real2, ve
     float s3 = (dot(real3, rp) < 0.0 ? -1.0 : 1.0) * weights.w;
     vec4 br = s0 * real0 + s1 * real1 + s2 * real2 + s3 * real3;
     vec4 bd = s0 * dual0 + s1 * dual1 + s2 * dual2 + s3 * dual3;
-    float inv = 1.0 / sqrt(dot(br, br));
     // One effective influence: the bone itself (as the CPU kernel does).
     bool one = weights.x + weights.y + weights.z + weights.w == wp;
-    c_real = one ? rp : inv * br;
-    c_dual = one ? dp : inv * bd;
+    b_real = one ? rp : br;
+    b_dual = one ? dp : bd;
+    k = one ? 2.0 : 2.0 / dot(br, br);
 }
 
-vec3 dq_transform_point(vec4 c_real, vec4 c_dual, vec3 x) {
-    vec3 v = c_real.xyz;
-    vec3 vd = c_dual.xyz;
-    return x + 2.0 * (cross(v, cross(v, x) + c_real.w * x + vd) + c_real.w * vd - c_dual.w * v);
+vec3 dq_transform_point(vec4 b_real, vec4 b_dual, float k, vec3 x) {
+    vec3 v = b_real.xyz;
+    vec3 vd = b_dual.xyz;
+    return x + k * (cross(v, cross(v, x) + b_real.w * x + vd) + b_real.w * vd - b_dual.w * v);
 }
 
-vec3 dq_rotate(vec4 c_real, vec3 n) {
-    vec3 u = cross(c_real.xyz, n) + c_real.w * n;
-    return n + 2.0 * cross(c_real.xyz, u);
+vec3 dq_rotate(vec4 b_real, float k, vec3 n) {
+    vec3 u = cross(b_real.xyz, n) + b_real.w * n;
+    return n + k * cross(b_real.xyz, u);
 }

@@ -61,6 +61,27 @@ template <class T>
     return T(2) * (r.w * vd - d.w * v + cross(v, vd));
 }
 
+}  // namespace DUALQUAT_ABI
+
+namespace detail {
+inline namespace DUALQUAT_ABI {
+/// h = v x (v x p + w p + v_d) + w v_d - w_d v: x' = p + 2 h for a unit zeta (transform_point()).
+/// Quadratic in zeta, and the part of zeta_d along zeta_r drops out of it, so for any zeta with
+/// zeta_r != 0 the transform of normalize(zeta) is p + (2 / |zeta_r|^2) h (the skinning kernels,
+/// which blend unnormalized poses, use that form: no square root; docs/math.md §9).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> point_half_offset(const DualQuaternion<T>& dq,
+                                                                     const Vector3<T>& p) noexcept {
+    const Vector3<T> v = vector_part(dq.real);
+    const Vector3<T> vd = vector_part(dq.dual);
+    const auto& w = dq.real.w;
+    return cross(v, cross(v, p) + w * p + vd) + w * vd - dq.dual.w * v;
+}
+}  // namespace DUALQUAT_ABI
+}  // namespace detail
+
+inline namespace DUALQUAT_ABI {
+
 /// @brief x' = R x + t, in closed form (no quaternion products; equal to the sandwich
 /// zeta (1 + eps x) zeta^dagger with the combined conjugate, docs/math.md §1):
 /// @f[ x' = x + 2\,\big(\vec v\times(\vec v\times x + w\,x + \vec v_d) + w\,\vec v_d - w_d\,\vec v\big) @f]
@@ -69,10 +90,7 @@ template <class T>
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> transform_point(const DualQuaternion<T>& unit_dq,
                                                                    const Vector3<T>& p) noexcept {
-    const Vector3<T> v = vector_part(unit_dq.real);
-    const Vector3<T> vd = vector_part(unit_dq.dual);
-    const auto& w = unit_dq.real.w;
-    const Vector3<T> h = cross(v, cross(v, p) + w * p + vd) + w * vd - unit_dq.dual.w * v;
+    const Vector3<T> h = detail::point_half_offset(unit_dq, p);
     return p + (h + h);  // 2 h, exactly; written so that T may be a SIMD pack (batch.hpp)
 }
 

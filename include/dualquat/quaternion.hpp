@@ -295,15 +295,31 @@ Quaternion<T> from_axis_angle(S, const Vector3<T>&) {
     return {};
 }
 
+}  // namespace DUALQUAT_ABI
+
+namespace detail {
+inline namespace DUALQUAT_ABI {
+/// h = q_v x (q_v x v + w v): R(q) v = v + 2 h for a unit q (rotate()). Quadratic in q, so for
+/// any q != 0 the rotation of q / |q| is v + (2 / |q|^2) h (the skinning kernels, which blend
+/// unnormalized poses, use that form: no square root).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotation_half_offset(
+    const Quaternion<T>& q, const Vector3<T>& v) noexcept {
+    const Vector3<T> qv = vector_part(q);
+    return cross(qv, cross(qv, v) + q.w * v);
+}
+}  // namespace DUALQUAT_ABI
+}  // namespace detail
+
+inline namespace DUALQUAT_ABI {
+
 /// @brief R(q) v for a unit quaternion, without building a matrix:
 /// @f[ \vec u = \vec q\times v + w\,v,\qquad R v = v + 2\,\vec q\times\vec u @f]
 /// (18 multiplications; equal to q v q* for unit q.)
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotate(const Quaternion<T>& unit_q,
                                                           const Vector3<T>& v) noexcept {
-    const Vector3<T> q = vector_part(unit_q);
-    const Vector3<T> u = cross(q, v) + unit_q.w * v;
-    const Vector3<T> h = cross(q, u);
+    const Vector3<T> h = detail::rotation_half_offset(unit_q, v);
     return v + (h + h);  // 2 h, exactly; written so that T may be a SIMD pack
 }
 

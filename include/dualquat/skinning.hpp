@@ -629,22 +629,41 @@ template <class A>
     return s * x;
 }
 
+/// A vertex's DQS map (docs/math.md §9): the unnormalized pose b and k = 2 / |b_r|^2, so that
+/// x' = x + k h(b, x) and n' = n + k h_R(b_r, n), h and h_R the half offsets of transform_point()
+/// and rotate(), quadratic in b: the transform of normalize(b) without a square root (the part of
+/// b_d along b_r, which normalize() removes, drops out of h). For one bone, b = the bone and
+/// k = 2: transform_point() and rotate() themselves, bit for bit (x + 2 h = x + (h + h), also
+/// fused). Tangents rotate as normals.
+template <class A>
+struct DqMap {
+    DualQuaternion<A> b;
+    A k;
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
+        return p + k * ::dualquat::detail::point_half_offset(b, p);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
+        return n + k * ::dualquat::detail::rotation_half_offset(b.real, n);
+    }
+    [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
+        return normal(t);
+    }
+};
+
 /// The vertex's pose: the blend() of its bones (docs/math.md §6, §8.1),
 /// b = sum_j w_j s_j zeta_j with s_j the hemisphere sign against the pivot zp (the bone of the
-/// largest weight), in influence order, then c = b / |b_r|: with it the point and rotation
-/// formulas below give the transform of normalize(b) (the part of b_d along b_r, which
-/// normalize() removes, drops out of both). Where the pivot's weight is the whole sum (every
-/// other weight 0, or below rounding against it) the blend is that bone, and the bone itself is
-/// returned: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
+/// largest weight), in influence order, as a DqMap. Where the pivot's weight is the whole sum
+/// (every other weight 0, or below rounding against it) the blend is that bone, and the bone
+/// itself is the map's: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
 /// renormalization would change only the bone's own rounding). zr: the pivot's real part;
 /// pivot(): the whole pivot, which a block of lanes fetches only where one of its vertices has
 /// one effective bone.
 template <std::size_t K, class A, class PoseOf, class PivotOf>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> dq_pose(const PoseOf& bone, const A (&w)[K],
-                                                        const Quaternion<A>& zr,
-                                                        const PivotOf& pivot, const A& pivot_w,
-                                                        const A& total) noexcept {
+[[nodiscard]] DUALQUAT_INLINE DqMap<A> dq_pose(const PoseOf& bone, const A (&w)[K],
+                                               const Quaternion<A>& zr, const PivotOf& pivot,
+                                               const A& pivot_w, const A& total) noexcept {
     namespace simd = ::dualquat::detail::simd;
+    using T = simd::value_t<A>;
     // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
     const DualQuaternion<A>& z0 = bone(0);
     DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zr) * w[0]), z0);
@@ -653,22 +672,24 @@ template <std::size_t K, class A, class PoseOf, class PivotOf>
         const DualQuaternion<A>& z = bone(j);
         accumulate(b, A(hemisphere_sign(z.real, zr) * w[j]), z);
     }
-    const A inv = reciprocal_sqrt(b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
-                                  b.real.z * b.real.z);
+    const A two = simd::splat<A>(T(2));
+    const A k = two / (b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
+                       b.real.z * b.real.z);
     if constexpr (!std::is_floating_point_v<A>) {
         // A block (one vertex: the selects below, without a branch on data).
         if (!simd::any(simd::mask_and(total <= pivot_w, total >= pivot_w))) {
-            return inv * b;
+            return {b, k};
         }
     }
     const DualQuaternion<A>& zp = pivot();
     const auto pick = [&](const A& one_bone, const A& blended) DUALQUAT_LAMBDA_INLINE {
-        return select_equal(total, pivot_w, one_bone, inv * blended);
+        return select_equal(total, pivot_w, one_bone, blended);
     };
-    return {{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
-             pick(zp.real.z, b.real.z)},
-            {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
-             pick(zp.dual.z, b.dual.z)}};
+    return {{{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
+              pick(zp.real.z, b.real.z)},
+             {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
+              pick(zp.dual.z, b.dual.z)}},
+            pick(two, k)};
 }
 
 /// The weighted sum sum_j w_j M_j of K matrices (LBS's blended 3x4, the two-phase method's
@@ -721,21 +742,8 @@ template <class A>
     return unit_or_zero(n.x * cross(c1, c2) + n.y * cross(c2, c0) + n.z * cross(c0, c1));
 }
 
-/// The three kernels' per-vertex maps, over the lane type A: DQS (c = the blended pose), LBS
-/// (m = the blended matrix) and the two-phase DQS (s = the blended scale/shear, then c).
-template <class A>
-struct DqMap {
-    DualQuaternion<A> c;
-    [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
-        return transform_point(c, p);
-    }
-    [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
-        return rotate(c.real, n);
-    }
-    [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
-        return rotate(c.real, t);
-    }
-};
+/// The other kernels' per-vertex maps, over the lane type A (DQS's: DqMap): LBS (m = the
+/// blended matrix) and the two-phase DQS (s = the blended scale/shear, then q).
 template <class A>
 struct LbsMap {
     Matrix3x4<A> m;
@@ -752,17 +760,17 @@ struct LbsMap {
 template <class A>
 struct ScaledMap {
     Matrix3x3<A> s;
-    DualQuaternion<A> c;
+    DqMap<A> q;
     [[nodiscard]] DUALQUAT_INLINE Vector3<A> point(const Vector3<A>& p) const noexcept {
-        return transform_point(c, apply3(s, p));
+        return q.point(apply3(s, p));
     }
     [[nodiscard]] DUALQUAT_INLINE Vector3<A> normal(const Vector3<A>& n) const noexcept {
-        return rotate(c.real, cofactor_normal(s, n));
+        return q.normal(cofactor_normal(s, n));
     }
     /// A tangent lies in the surface: it maps like a difference of points, S t, then rotates;
     /// unit again.
     [[nodiscard]] DUALQUAT_INLINE Vector3<A> tangent(const Vector3<A>& t) const noexcept {
-        return rotate(c.real, unit_or_zero(apply3(s, t)));
+        return q.normal(unit_or_zero(apply3(s, t)));
     }
 };
 
@@ -797,10 +805,10 @@ private:
     }
 };
 
-/// The blended DQS pose of the block (dq_pose()), from a palette of poses.
+/// The blended DQS map of the block (dq_pose()), from a palette of poses.
 template <class A, std::size_t K, std::size_t L, class T>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> block_pose(
-    const DualQuaternion<T>* palette, const BlockInfluences<K, L, A>& v) noexcept {
+[[nodiscard]] DUALQUAT_INLINE DqMap<A> block_pose(const DualQuaternion<T>* palette,
+                                                  const BlockInfluences<K, L, A>& v) noexcept {
     const BlockBones<A, K, L, DualQuaternion<T>> bones{palette, v};
     return dq_pose<K>([&](std::size_t j)
                           DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
@@ -906,11 +914,9 @@ template <std::size_t K, class T, class I>
 void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                   const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
                   std::size_t n) {
-    skin_loop<K, true, true, 2>(
-        inf, in, out, bones, n, [palette](const auto& v) DUALQUAT_LAMBDA_INLINE {
-            return DqMap<std::remove_cv_t<std::remove_reference_t<decltype(v.total)>>>{
-                block_pose(palette, v)};
-        });
+    skin_loop<K, true, true, 2>(inf, in, out, bones, n,
+                                [palette](const auto& v)
+                                    DUALQUAT_LAMBDA_INLINE { return block_pose(palette, v); });
 }
 
 /// The block's two-phase map: phase 1, linear, S = sum_j (w_j / W) S_j (where the pivot's
@@ -1078,6 +1084,7 @@ inline namespace DUALQUAT_ABI {
 /// @f[ b = \sum_{j<k} w_j\,s_j\,\zeta_{b_j},\quad s_j = \operatorname{sign}(r_{b_j}\cdot r_{b_p}),
 ///     \quad c = b/|b_r|,\quad x' = \operatorname{transform\_point}(c, x),\quad
 ///     n' = R(c_r)\,n @f]
+/// (computed as x + (2 / |b_r|^2) h(b, x), h quadratic in b: no square root; docs/math.md §9)
 /// with the pivot p the influence of the largest weight (docs/math.md §8.1; the blend() of the
 /// vertex's bones), and the same rotation for tangents. Weights need not sum to 1. The outputs
 /// do not depend on the signs of the bones, nor (beyond rounding) on the order of the influences.

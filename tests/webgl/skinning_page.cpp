@@ -189,11 +189,12 @@ out vec3 v_pos; out vec3 v_nrm;\n`;
 const DQ_MAIN = `uniform vec4 u_real[${D.bones}]; uniform vec4 u_dual[${D.bones}];
 void main() {
   ivec4 j = ivec4(a_joints);
-  vec4 cr, cd;
+  vec4 br, bd;
+  float k;
   dq_skin_pose(u_real[j.x], u_dual[j.x], u_real[j.y], u_dual[j.y], u_real[j.z], u_dual[j.z],
-               u_real[j.w], u_dual[j.w], a_weights, cr, cd);
-  v_pos = dq_transform_point(cr, cd, a_pos);
-  v_nrm = dq_rotate(cr, a_nrm);
+               u_real[j.w], u_dual[j.w], a_weights, br, bd, k);
+  v_pos = dq_transform_point(br, bd, k, a_pos);
+  v_nrm = dq_rotate(br, k, a_nrm);
   gl_Position = vec4(0.0); gl_PointSize = 1.0;
 }`;
 const LBS_MAIN = `uniform vec4 u_rows[${3 * D.bones}];
