@@ -6,7 +6,8 @@
 // are closed forms: normalize(2 z) = z; DLB at t = 1/2 of two rotations about one axis is the
 // half-angle rotation (the normalized sum of two unit quaternions), with the translation of the
 // normalized sum of the dual parts; ScLERP of rotations about z by 0 and theta is the rotation
-// by t theta; a two-key ScLERP Track is that ScLERP.
+// by t theta; a two-key ScLERP Track is that ScLERP; a vertex skinned with all its weight on one
+// bone is transform_point of it.
 #include <cmath>
 #include <cstdio>
 
@@ -64,12 +65,24 @@ int main() {
     const DQf want = {{std::cos(0.55f * 0.3f), 0, 0, std::sin(0.55f * 0.3f)}, {0, 0, 0, 0}};
     check("batch sclerp, default file",
           distance(abi_test::default_batch_sclerp(af, bf, 0.3f), want) < 1e-6);
+    // All weight on one bone: the skinned vertex is transform_point(bone, p).
+    const DQf bone = dualquat::from_rotation_translation(bf.real, dualquat::Vector3f{1, -2, 3});
+    const abi_test::V3f p{0.5f, -0.25f, 2.0f};
+    const abi_test::V3f moved = dualquat::transform_point(bone, p);
+    const auto skinned = [&](const abi_test::V3f& x) {
+        return std::fmax(std::fabs(x.x - moved.x),
+                         std::fmax(std::fabs(x.y - moved.y), std::fabs(x.z - moved.z))) < 1e-6;
+    };
+    check("skin_dq block, default file", skinned(abi_test::default_skin(bone, p, 0)));
+    check("skin_dq one vertex, default file", skinned(abi_test::default_skin(bone, p, 8)));
     if (abi_test::avx2_available()) {
         check("normalize, avx2 file", distance(abi_test::avx2_normalize(z2), zt) < tol);
         check("dlb, avx2 file", distance(abi_test::avx2_dlb(a, b, 0.5), half) < tol);
         check("track, avx2 file", distance(abi_test::avx2_track(a, b, 0.5), half) < tol);
         check("batch sclerp, avx2 file",
               distance(abi_test::avx2_batch_sclerp(af, bf, 0.3f), want) < 1e-6);
+        check("skin_dq block, avx2 file", skinned(abi_test::avx2_skin(bone, p, 0)));
+        check("skin_dq one vertex, avx2 file", skinned(abi_test::avx2_skin(bone, p, 8)));
     } else {
         std::printf("no AVX2 + FMA on this CPU: the avx2 file's functions not called\n");
     }
