@@ -131,6 +131,16 @@ template <class Q>
            lane<3>(d) * flip<4>(permute<3, 2, 1, 0>(r));
 }
 
+/// h = q_v x (q_v x v + w v): R(q) v = v + 2 h for a unit q (rotate()). Quadratic in q, so for
+/// any q != 0 the rotation of q / |q| is v + (2 / |q|^2) h (the skinning kernels, which blend
+/// unnormalized poses, use that form: no square root).
+template <class T>
+[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotation_half_offset(
+    const Quaternion<T>& q, const Vector3<T>& v) noexcept {
+    const Vector3<T> qv{q.x, q.y, q.z};
+    return cross(qv, cross(qv, v) + q.w * v);
+}
+
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
 
@@ -294,24 +304,6 @@ Quaternion<T> from_axis_angle(S, const Vector3<T>&) {
                   "(GLM's angleAxis and Eigen's AngleAxis take the angle first)");
     return {};
 }
-
-}  // namespace DUALQUAT_ABI
-
-namespace detail {
-inline namespace DUALQUAT_ABI {
-/// h = q_v x (q_v x v + w v): R(q) v = v + 2 h for a unit q (rotate()). Quadratic in q, so for
-/// any q != 0 the rotation of q / |q| is v + (2 / |q|^2) h (the skinning kernels, which blend
-/// unnormalized poses, use that form: no square root).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotation_half_offset(
-    const Quaternion<T>& q, const Vector3<T>& v) noexcept {
-    const Vector3<T> qv = vector_part(q);
-    return cross(qv, cross(qv, v) + q.w * v);
-}
-}  // namespace DUALQUAT_ABI
-}  // namespace detail
-
-inline namespace DUALQUAT_ABI {
 
 /// @brief R(q) v for a unit quaternion, without building a matrix:
 /// @f[ \vec u = \vec q\times v + w\,v,\qquad R v = v + 2\,\vec q\times\vec u @f]

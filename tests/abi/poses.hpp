@@ -3,7 +3,10 @@
 #ifndef DUALQUAT_TEST_ABI_POSES_HPP
 #define DUALQUAT_TEST_ABI_POSES_HPP
 
+#include <cstdint>
+
 #include <dualquat/dual_quaternion.hpp>
+#include <dualquat/skinning.hpp>
 #include <dualquat/vector3.hpp>
 
 namespace abi_test {
@@ -31,6 +34,26 @@ DQ avx2_dlb(const DQ& a, const DQ& b, double t);
 DQf avx2_batch_sclerp(const DQf& a, const DQf& b, float t);
 DQ avx2_track(const DQ& a, const DQ& b, double t);
 V3f avx2_skin(const DQf& bone, const V3f& p, int vertex);
+
+namespace {
+// The body of each file's *_skin(), compiled in that file (internal linkage: one copy per file,
+// with the file's flags, as a user's own code would be). File: a type of that file's own, so
+// that the copies' names differ too (check_isa.py follows functions by name).
+template <class File>
+V3f skinned_vertex(const DQf& bone, const V3f& p, int vertex) {
+    const DQf palette[2] = {DQf::identity(), bone};
+    float pos[27], out[27], weights[9];
+    std::uint8_t joints[9];
+    for (int i = 0; i < 9; ++i) {
+        pos[3 * i] = p.x, pos[3 * i + 1] = p.y, pos[3 * i + 2] = p.z;
+        weights[i] = 1.0f;
+        joints[i] = 1;
+    }
+    const dualquat::batch::Influences<std::uint8_t, float> inf{joints, 1, weights, 4, 1};
+    dualquat::batch::skin_dq(palette, inf, {{pos}, {}, {}}, {{out}, {}, {}}, 2, 9);
+    return {out[3 * vertex], out[3 * vertex + 1], out[3 * vertex + 2]};
+}
+}  // namespace
 
 }  // namespace abi_test
 

@@ -1,8 +1,5 @@
-#include <cstdint>
-
 #include <dualquat/batch.hpp>
 #include <dualquat/dualquat.hpp>
-#include <dualquat/skinning.hpp>
 #include <dualquat/trajectory.hpp>
 
 #include "poses.hpp"
@@ -20,17 +17,8 @@ DQ default_track(const DQ& a, const DQ& b, double t) {
     o.interpolator = dualquat::Interpolator::sclerp;
     return dualquat::sample(dualquat::Track<double>::try_make({0.0, 1.0}, {a, b}, o).value(), t);
 }
+struct default_file;
 V3f default_skin(const DQf& bone, const V3f& p, int vertex) {
-    const DQf palette[2] = {DQf::identity(), bone};
-    float pos[27], out[27], weights[9];
-    std::uint8_t joints[9];
-    for (int i = 0; i < 9; ++i) {
-        pos[3 * i] = p.x, pos[3 * i + 1] = p.y, pos[3 * i + 2] = p.z;
-        weights[i] = 1.0f;
-        joints[i] = 1;
-    }
-    const dualquat::batch::Influences<std::uint8_t, float> inf{joints, 1, weights, 4, 1};
-    dualquat::batch::skin_dq(palette, inf, {{pos}, {}, {}}, {{out}, {}, {}}, 2, 9);
-    return {out[3 * vertex], out[3 * vertex + 1], out[3 * vertex + 2]};
+    return skinned_vertex<default_file>(bone, p, vertex);
 }
 }  // namespace abi_test
