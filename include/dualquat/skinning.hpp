@@ -871,10 +871,8 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
 /// AVX's 32-byte registers (as an -mavx build's blocks), in the batch kernels' dispatch target
 /// (AVX-512 without contraction: the baseline's bits), run by skin_loop() where the build is
 /// below AVX and the CPU has AVX-512. Only this function and what it inlines contain AVX
-/// instructions. (The same function compiled for AVX2 alone ran slower than the SSE2 loop on
-/// an AMD Zen 5, and 1.6x the time of an -mavx2 build's loop of the same instructions, for a
-/// reason not found; with 64-byte registers it was no faster in float, slower in double: neither
-/// taken.)
+/// instructions. (A target of AVX2 alone, and 64-byte registers here, were measured and not
+/// taken: docs/skinning.md.)
 template <std::size_t K, bool Pivot, class T, class I, class Make>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<I, T> inf,
                                                                const SkinInput<T> in,
@@ -888,9 +886,8 @@ DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<
 /// skin_loop_body() in the dispatch target where it runs, else with the compile-time target's
 /// registers: with AVX one 32-byte register a value (8 float vertices a block, 4 double), with
 /// SSE SseRegs 16-byte registers side by side: independent chains of the formula, interleaved in
-/// the code, where one would keep the CPU waiting (measured: two made DQS take 6 % less time in
-/// float and 20 % in double, three were slower, the 16 SSE registers spilling; the two-phase
-/// DQS, with a 3x3 matrix more to hold, keeps one: two were not measured faster).
+/// the code, where one would keep the CPU waiting (DQS takes two, three spill the 16 SSE
+/// registers; the two-phase DQS, with a 3x3 matrix more to hold, one: docs/skinning.md).
 template <std::size_t K, bool Blocks, bool Pivot, std::size_t SseRegs, class T, class I, class Make>
 void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
                std::size_t bones, std::size_t n, const Make& make) {
