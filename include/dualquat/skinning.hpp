@@ -312,14 +312,17 @@ namespace simd = ::dualquat::detail::simd;
 using Reg4 = simd::reg_t<float, 16>;
 
 /// A block's registers are W bytes: 32 with AVX (a build with -mavx, or the dispatch target
-/// below), else 16 (SSE). A lane value spans R of them (PackOf<T, W, R>).
+/// below), else 16 (SSE). A lane value spans R of them (simd::Pack<T, W, R>).
 #if defined(__AVX__)
 inline constexpr std::size_t bytes = 32;  // the compile-time target's
 #else
 inline constexpr std::size_t bytes = 16;
 #endif
-template <class T, std::size_t W, std::size_t R>
-using PackOf = simd::Pack<T, W, R>;
+/// Lane e of a pack.
+template <class P>
+[[nodiscard]] DUALQUAT_INLINE typename P::value_type at(const P& x, std::size_t e) noexcept {
+    return x.p[e / P::lanes_per_reg][e % P::lanes_per_reg];
+}
 
 [[nodiscard]] DUALQUAT_INLINE Reg4 load4(const float* p) noexcept {
     Reg4 r;
@@ -390,11 +393,11 @@ template <std::size_t q, class R, std::size_t... I>
 /// Lane l of out[c] = row(l)[c], c = 0..3: the four floats at row(l) for each lane, register
 /// by register.
 template <std::size_t W, std::size_t R, class RowOf>
-[[nodiscard]] DUALQUAT_INLINE std::array<PackOf<float, W, R>, 4> columns(
+[[nodiscard]] DUALQUAT_INLINE std::array<simd::Pack<float, W, R>, 4> columns(
     const RowOf& row) noexcept {
     using Reg = simd::reg_t<float, W>;
     constexpr std::size_t per_reg = W / sizeof(float), Q = W / 16;
-    std::array<PackOf<float, W, R>, 4> out{};
+    std::array<simd::Pack<float, W, R>, 4> out{};
     simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
         const auto in = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
             return Reg(join<Q>([&](std::size_t q) DUALQUAT_LAMBDA_INLINE {
@@ -410,8 +413,8 @@ template <std::size_t W, std::size_t R, class RowOf>
 }
 /// The inverse: row l of the result = (c0[l], c1[l], c2[l], c3[l]), passed to put(l, row).
 template <std::size_t W, std::size_t R, class Put>
-DUALQUAT_INLINE void rows(const PackOf<float, W, R>& c0, const PackOf<float, W, R>& c1,
-                          const PackOf<float, W, R>& c2, const PackOf<float, W, R>& c3,
+DUALQUAT_INLINE void rows(const simd::Pack<float, W, R>& c0, const simd::Pack<float, W, R>& c1,
+                          const simd::Pack<float, W, R>& c2, const simd::Pack<float, W, R>& c3,
                           const Put& put) noexcept {
     using Reg = simd::reg_t<float, W>;
     simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
@@ -429,8 +432,8 @@ DUALQUAT_INLINE void rows(const PackOf<float, W, R>& c0, const PackOf<float, W, 
 
 /// A block of 8 float vertices, one per lane of the pack.
 template <std::size_t W, std::size_t R>
-struct Lanes<lanes::PackOf<float, W, R>> {
-    using A = lanes::PackOf<float, W, R>;
+struct Lanes<lanes::simd::Pack<float, W, R>> {
+    using A = lanes::simd::Pack<float, W, R>;
     static constexpr std::size_t count = A::size;
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
@@ -478,34 +481,31 @@ struct Lanes<lanes::PackOf<float, W, R>> {
 /// transposition pays for doubles).
 namespace lanes {
 
-/// Lane l of register k: at(k * per + l)[e] for l in L (lanes beyond the at() given are 0).
+/// Lane l of register k: at(k * per + l)[e], l < per.
 template <class R, std::size_t per, class At, std::size_t... L>
 [[nodiscard]] DUALQUAT_INLINE R gather_reg(const At& at, std::size_t e, std::size_t k,
                                            std::index_sequence<L...> /*lanes*/) noexcept {
     return R{at(k * per + L)[e]...};
 }
-/// Lane l of the result: at(l)[e] for l < n.
-template <class P, std::size_t n, class At>
+/// Lane l of the result: at(l)[e].
+template <class P, class At>
 [[nodiscard]] DUALQUAT_INLINE P gather(const At& at, std::size_t e) noexcept {
     constexpr std::size_t per = P::lanes_per_reg;
     P r{};
     simd::each<P::size / per>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-        r.p[k] = gather_reg<typename P::R, per>(
-            at, e, k,
-            std::make_index_sequence<(n > k * per ? (n - k * per < per ? n - k * per : per)
-                                                  : 0)>{});
+        r.p[k] = gather_reg<typename P::R, per>(at, e, k, std::make_index_sequence<per>{});
     });
     return r;
 }
 }  // namespace lanes
 
 template <std::size_t W, std::size_t R>
-struct Lanes<lanes::PackOf<double, W, R>> {
-    using A = lanes::PackOf<double, W, R>;
+struct Lanes<lanes::simd::Pack<double, W, R>> {
+    using A = lanes::simd::Pack<double, W, R>;
     static constexpr std::size_t count = A::size;
     template <class At>
     [[nodiscard]] static DUALQUAT_INLINE A gather(const At& at, std::size_t e) noexcept {
-        return lanes::gather<A, count>(at, e);
+        return lanes::gather<A>(at, e);
     }
     template <class P, class PtrOf>
     [[nodiscard]] static DUALQUAT_INLINE auto fetch(const PtrOf& ptr_of) noexcept {
@@ -533,10 +533,9 @@ struct Lanes<lanes::PackOf<double, W, R>> {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t l = 0; l < count; ++l) {
             double* v = element(s.data, s.stride, i + l);
-            constexpr std::size_t per = A::lanes_per_reg;
-            v[0] = x.x.p[l / per][l % per];
-            v[1] = x.y.p[l / per][l % per];
-            v[2] = x.z.p[l / per][l % per];
+            v[0] = lanes::at(x.x, l);
+            v[1] = lanes::at(x.y, l);
+            v[2] = lanes::at(x.z, l);
         }
     }
 };
@@ -575,7 +574,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     } else {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; ++j) {
-            v.w[j] = lanes::gather<P, L>(weights, j);
+            v.w[j] = lanes::gather<P>(weights, j);
         }
     }
     if constexpr (Pivot) {
@@ -853,7 +852,7 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
     std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
     if constexpr (Blocks) {
-        using P = lanes::PackOf<T, W, R>;
+        using P = lanes::simd::Pack<T, W, R>;
         constexpr std::size_t lanes = Lanes<P>::count;
         blocks_end = n - n % lanes;
         for (std::size_t i = 0; i < blocks_end; i += lanes) {
@@ -953,22 +952,6 @@ template <class T>
 inline constexpr std::size_t row_bytes = 4 * sizeof(T) < bytes ? 4 * sizeof(T) : bytes;
 template <class T>
 using Row = simd::Pack<T, row_bytes<T>, 4 * sizeof(T) / row_bytes<T>>;
-/// The Row at p, register by register (one copy of all of them is kept in memory by GCC, then
-/// read back: a store and a load more per register).
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE Row<T> load_row(const T* p) noexcept {
-    Row<T> r{};
-    simd::each<4 * sizeof(T) / row_bytes<T>>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-        std::memcpy(&r.p[k], p + k * (row_bytes<T> / sizeof(T)), sizeof r.p[k]);
-    });
-    return r;
-}
-/// Element e of a Row.
-template <class T>
-[[nodiscard]] DUALQUAT_INLINE T at(const Row<T>& r, std::size_t e) noexcept {
-    constexpr std::size_t per = row_bytes<T> / sizeof(T);
-    return r.p[e / per][e % per];
-}
 }  // namespace lanes
 
 /// LBS of one vertex with the blended matrix's columns in registers, lane r = row r:
@@ -1005,10 +988,10 @@ template <std::size_t K, class M, class T>
                                                         const BlockInfluences<K, 1, T>& v,
                                                         std::size_t o) noexcept {
     using R = lanes::Row<T>;
-    R r = v.w[0] * lanes::load_row(palette[v.bone[0][0]].data() + o);
+    R r = v.w[0] * lanes::simd::load<R>(palette[v.bone[0][0]].data() + o);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        r = r + v.w[j] * lanes::load_row(palette[v.bone[j][0]].data() + o);
+        r = r + v.w[j] * lanes::simd::load<R>(palette[v.bone[j][0]].data() + o);
     }
     return r;
 }
