@@ -581,34 +581,21 @@ DUALQUAT_INLINE void apply_quadrant(const PackMask<T, W, K>& q, Pack<T, W, K>& s
 /// Lanes from memory (any alignment) and back.
 template <class P>
 [[nodiscard]] DUALQUAT_INLINE P load(const typename P::value_type* p) noexcept {
-    constexpr std::size_t W = sizeof(typename P::R);
+    // Register by register (reg_load: wider than the target through may_alias types, see
+    // target_bytes): GCC keeps a pack of several registers moved by one memcpy in memory (a
+    // store and a load more per register).
     P r{};
-    if constexpr (W > target_bytes) {  // see target_bytes
-        each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            r.p[i] = reg_load<typename P::R>(static_cast<const unsigned char*>(
-                static_cast<const void*>(p + i * P::lanes_per_reg)));
-        });
-    } else {
-        // Register by register: GCC keeps a copy of several made by one memcpy in memory (a
-        // store and a load more per register).
-        each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            std::memcpy(static_cast<void*>(&r.p[i]), p + i * P::lanes_per_reg, sizeof r.p[i]);
-        });
-    }
+    each<P::size / P::lanes_per_reg>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        r.p[i] = reg_load<typename P::R>(
+            static_cast<const unsigned char*>(static_cast<const void*>(p + i * P::lanes_per_reg)));
+    });
     return r;
 }
 template <class T, std::size_t W, std::size_t K>
 DUALQUAT_INLINE void store(T* p, const Pack<T, W, K>& v) noexcept {
-    if constexpr (W > target_bytes) {
-        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            reg_store(static_cast<unsigned char*>(static_cast<void*>(p + i * (W / sizeof(T)))),
-                      v.p[i]);
-        });
-    } else {
-        each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
-            std::memcpy(p + i * (W / sizeof(T)), static_cast<const void*>(&v.p[i]), sizeof v.p[i]);
-        });
-    }
+    each<K>([&](auto i) DUALQUAT_LAMBDA_INLINE {
+        reg_store(static_cast<unsigned char*>(static_cast<void*>(p + i * (W / sizeof(T)))), v.p[i]);
+    });
 }
 
 // ---- elements of C components stored one after the other (AoS) <-> one pack per component --
