@@ -336,14 +336,29 @@ DUALQUAT_NOINLINE void store_with_fixups(const LanePoses<V>& r, const Scalar& sc
 
 /// A block with fixup lanes of a short kernel (DLB), out of line and computed again there: with
 /// the block's result passed to a function, g++ stored every component to the stack in every
-/// pass (the result is read there only), which bound by memory cost more than the kernel.
+/// pass (the result is read there only), which bound by memory cost more than the kernel. The
+/// dispatch target's registers get a copy compiled for that target (their square root is its
+/// instruction).
 template <class V, class Op, class In, class Out, class TAt>
-DUALQUAT_NOINLINE void pair_block_with_fixups(const Op& op, const In& a, const In& b, const V& t,
-                                              const TAt& t_at, const Out& out, std::size_t i) {
+DUALQUAT_INLINE void block_with_fixups(const Op& op, const In& a, const In& b, const V& t,
+                                       const TAt& t_at, const Out& out, std::size_t i) {
     store_with_fixups(
         op.lanes(a.template load<V>(i), b.template load<V>(i), t),
         [&](std::size_t j) { return op.scalar(a.get(i + j), b.get(i + j), t_at(j)); }, out, i);
 }
+template <class V, class Op, class In, class Out, class TAt>
+DUALQUAT_NOINLINE void pair_block_with_fixups(const Op& op, const In& a, const In& b, const V& t,
+                                              const TAt& t_at, const Out& out, std::size_t i) {
+    block_with_fixups(op, a, b, t, t_at, out, i);
+}
+#if DUALQUAT_DISPATCH
+template <class V, class Op, class In, class Out, class TAt>
+DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_block_with_fixups_avx512(
+    const Op& op, const In& a, const In& b, const V& t, const TAt& t_at, const Out& out,
+    std::size_t i) {
+    block_with_fixups(op, a, b, t, t_at, out, i);
+}
+#endif
 /// V's lanes of elements from i: the kernel, stored, or with its fixup lanes recomputed.
 template <class V, class Op, class In, class Out, class TAt>
 DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V& t, const TAt& t_at,
@@ -352,7 +367,14 @@ DUALQUAT_INLINE void pair_block(const Op& op, const In& a, const In& b, const V&
     if (!simd::any(r.fixup)) {
         out.store(i, r.z);
     } else if constexpr (!Op::screw) {
-        pair_block_with_fixups(op, a, b, t, t_at, out, i);
+#if DUALQUAT_DISPATCH
+        if constexpr (simd::lane_traits<V>::register_bytes > simd::target_bytes) {
+            pair_block_with_fixups_avx512(op, a, b, t, t_at, out, i);
+        } else
+#endif
+        {
+            pair_block_with_fixups(op, a, b, t, t_at, out, i);
+        }
     } else {
         // The screw kernels are long: computed once (and bound by arithmetic, not memory).
         store_with_fixups(
@@ -413,8 +435,8 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
 // The dispatch target: pair_loop_body() for AVX-512's registers (32 of them: two interleaved for
 // the screw kernels, as at -mavx512f), in a function compiled for that instruction set, without
 // contraction (the baseline's bits; DUALQUAT_TARGET_AVX512, detail/simd.hpp), run by
-// dispatched_pair_loop() where the CPU has it. Only this function and what it inlines contain
-// wider instructions (tests/abi checks that nothing else reachable from baseline code does). No
+// dispatched_pair_loop() where the CPU has it. Only this function, what it inlines and the
+// fixup block it calls (pair_block_with_fixups_avx512) contain wider instructions (tests/abi checks that nothing else reachable from baseline code does). No
 // AVX2 target yet (docs/performance.md has what it would gain).
 template <bool PerElement, class Op, class In, class Out, class T>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, const In& a,

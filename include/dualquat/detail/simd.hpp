@@ -20,7 +20,8 @@
 /// Registers: GCC >= 12 and Clang >= 14 vector extensions (`vector_size`) on x86 with SSE2 or
 /// more; the compiler emits SSE2, AVX2 or AVX-512 code from the same source, as the -m flags
 /// allow, and the ABI namespace (config.hpp) is named after them. Square roots and mask tests are
-/// the compilers' own x86 builtins, so no intrinsics header is included below AVX-512. Without
+/// the compilers' own x86 builtins, so no intrinsics header is included (but by Clang at
+/// -mavx512f, whose 512-bit builtins differ from GCC's). Without
 /// DUALQUAT_SIMD (DUALQUAT_NO_SIMD, other compilers, other targets) only V = T exists.
 ///
 /// K registers interleaved: the long kernels are dependency chains (sqrt -> division ->
@@ -36,8 +37,16 @@
 
 #include <dualquat/config.hpp>
 
-#if DUALQUAT_SIMD && defined(__AVX512F__)
-#include <immintrin.h>  // the 512-bit square root and mask test
+#if DUALQUAT_SIMD && defined(__clang__) && defined(__AVX512F__)
+#include <immintrin.h>  // Clang's 512-bit square root and mask test
+#elif DUALQUAT_DISPATCH
+// GCC declares an instruction set's builtins where a target pragma first enables it (its
+// intrinsics headers rely on this): these lines declare the AVX and AVX-512 builtins that
+// reg_sqrt and reg_any below use for the dispatch target's registers, without <immintrin.h>.
+// Only functions with that target attribute reach them.
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+#pragma GCC pop_options
 #endif
 
 namespace dualquat::detail {
@@ -152,6 +161,7 @@ struct lane_traits {
     using mask = bool;
     using bits = bits_t<V>;
     static constexpr std::size_t size = 1;
+    static constexpr std::size_t register_bytes = sizeof(V);
 };
 
 #if DUALQUAT_SIMD
@@ -171,9 +181,11 @@ template <class T, std::size_t W>
 using reg_bits_t = typename RegType<T, W>::bits;
 
 /// The widest register of the compile-time target. Registers wider than it occur only in a
-/// function with a wider target attribute (batch.hpp's runtime dispatch): the helpers below that
-/// need an instruction of a given width take them in halves there, and move them through
-/// may_alias vector types (a memcpy of them goes through the stack in such functions).
+/// function with a wider target attribute (the runtime dispatch, DUALQUAT_DISPATCH): the
+/// helpers below give them the instructions of their width (GCC's builtins, declared above),
+/// and move them through may_alias vector types (a memcpy of them goes through the stack in
+/// such functions). Taking them in halves instead cost store-forwarding stalls there: GCC
+/// extracted each half through memory.
 #if defined(__AVX512F__)
 inline constexpr std::size_t target_bytes = 64;
 #elif defined(__AVX__)
@@ -182,24 +194,11 @@ inline constexpr std::size_t target_bytes = 32;
 inline constexpr std::size_t target_bytes = 16;
 #endif
 
-/// The half of x from element Off on (I = 0 .. half - 1), and two halves joined.
-template <std::size_t Off, class R, std::size_t... I>
-[[nodiscard]] DUALQUAT_INLINE auto reg_half(const R& x,
-                                            std::index_sequence<I...> /*half*/) noexcept {
-    return __builtin_shufflevector(x, x, static_cast<int>(Off + I)...);
-}
+/// Two halves joined.
 template <class H, std::size_t... I>
 [[nodiscard]] DUALQUAT_INLINE auto reg_join(const H& lo, const H& hi,
                                             std::index_sequence<I...> /*all*/) noexcept {
     return __builtin_shufflevector(lo, hi, static_cast<int>(I)...);
-}
-/// f applied to each half of x (a register wider than the target's).
-template <class R, class F>
-[[nodiscard]] DUALQUAT_INLINE R reg_by_halves(const R& x, const F& f) noexcept {
-    constexpr std::size_t n = sizeof(R) / sizeof(x[0]);
-    const auto lo = f(reg_half<0>(x, std::make_index_sequence<n / 2>{}));
-    const auto hi = f(reg_half<n / 2>(x, std::make_index_sequence<n / 2>{}));
-    return reg_join(lo, hi, std::make_index_sequence<n>{});
 }
 
 /// A register from memory (any alignment) and back.
@@ -248,7 +247,7 @@ template <class R>
         } else {
             return __builtin_ia32_sqrtpd(x);
         }
-#if defined(__AVX__)
+#if defined(__AVX__) || DUALQUAT_DISPATCH
     } else if constexpr (sizeof(R) == 32) {
         if constexpr (is_float) {
             return __builtin_ia32_sqrtps256(x);
@@ -256,20 +255,26 @@ template <class R>
             return __builtin_ia32_sqrtpd256(x);
         }
 #endif
-#if defined(__AVX512F__)
+#if defined(__clang__) && defined(__AVX512F__)
     } else if constexpr (sizeof(R) == 64) {
-        // The masked form: GCC 12's _mm512_sqrt_ps warns (-Wmaybe-uninitialized) about its own
-        // _mm512_undefined_ps() where it is inlined.
         if constexpr (is_float) {
-            const __m512 v = __builtin_bit_cast(__m512, x);
-            return __builtin_bit_cast(R, _mm512_mask_sqrt_ps(v, static_cast<__mmask16>(0xFFFF), v));
+            return __builtin_bit_cast(R, _mm512_sqrt_ps(__builtin_bit_cast(__m512, x)));
         } else {
-            const __m512d v = __builtin_bit_cast(__m512d, x);
-            return __builtin_bit_cast(R, _mm512_mask_sqrt_pd(v, static_cast<__mmask8>(0xFF), v));
+            return __builtin_bit_cast(R, _mm512_sqrt_pd(__builtin_bit_cast(__m512d, x)));
+        }
+#elif defined(__AVX512F__) || DUALQUAT_DISPATCH
+    } else if constexpr (sizeof(R) == 64) {
+        // What GCC's _mm512_sqrt_ps/pd expand to, with the input as the (unused) merge source:
+        // every lane, the current rounding (4).
+        if constexpr (is_float) {
+            return __builtin_ia32_sqrtps512_mask(x, x, static_cast<short>(-1), 4);
+        } else {
+            return __builtin_ia32_sqrtpd512_mask(x, x, static_cast<char>(-1), 4);
         }
 #endif
     } else {
-        return reg_by_halves(x, [](const auto& h) DUALQUAT_LAMBDA_INLINE { return reg_sqrt(h); });
+        static_assert(sizeof(R) == 16, "a register wider than the target and the dispatch have");
+        return x;
     }
 }
 
@@ -279,21 +284,25 @@ template <class M>
     if constexpr (sizeof(M) == 16) {
         using C __attribute__((vector_size(16))) = char;
         return __builtin_ia32_pmovmskb128(__builtin_bit_cast(C, m)) != 0;
-#if defined(__AVX__)
+#if defined(__AVX__) || DUALQUAT_DISPATCH
     } else if constexpr (sizeof(M) == 32) {
         using L __attribute__((vector_size(32))) = long long;
         const L b = __builtin_bit_cast(L, m);
         return __builtin_ia32_ptestz256(b, b) == 0;
 #endif
-#if defined(__AVX512F__)
+#if defined(__clang__) && defined(__AVX512F__)
     } else if constexpr (sizeof(M) == 64) {
         const __m512i b = __builtin_bit_cast(__m512i, m);
         return _mm512_test_epi32_mask(b, b) != 0;
+#elif defined(__AVX512F__) || DUALQUAT_DISPATCH
+    } else if constexpr (sizeof(M) == 64) {
+        using I __attribute__((vector_size(64))) = int;
+        const I b = __builtin_bit_cast(I, m);
+        return __builtin_ia32_ptestmd512(b, b, static_cast<unsigned short>(0xFFFF)) != 0;
 #endif
     } else {
-        constexpr std::size_t n = sizeof(M) / sizeof(m[0]);
-        return reg_any(reg_half<0>(m, std::make_index_sequence<n / 2>{}) |
-                       reg_half<n / 2>(m, std::make_index_sequence<n / 2>{}));
+        static_assert(sizeof(M) == 16, "a register wider than the target and the dispatch have");
+        return false;
     }
 }
 
@@ -455,6 +464,7 @@ struct lane_traits<Pack<T, W, K>> {
     using mask = PackMask<T, W, K>;
     using bits = PackMask<T, W, K>;
     static constexpr std::size_t size = Pack<T, W, K>::size;
+    static constexpr std::size_t register_bytes = W;
 };
 
 // The free functions of the lane-type interface, for packs. Masks are all-ones or all-zeros per
