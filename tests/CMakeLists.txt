@@ -90,8 +90,8 @@ target_compile_definitions(dualquat_tests_nosimd PRIVATE DUALQUAT_ASSERT_THROWS 
 doctest_discover_tests(dualquat_tests_nosimd TEST_PREFIX "nosimd." PROPERTIES LABELS unit)
 
 # ---- the runtime dispatch (DUALQUAT_DISPATCH: GCC, x86-64, optimizing): the batch and skinning
-# suites built with -O2, where the pair kernels and the skinning blocks run AVX-512 registers on
-# a CPU that has them; their batch = scalar tests (for skinning: every vertex of a mesh gets the
+# suites built with -O2, where the pair kernels and the skinning blocks run AVX-512 or AVX2
+# registers on a CPU that has them; their batch = scalar tests (for skinning: every vertex of a mesh gets the
 # bits of that vertex skinned alone) then hold them to the bits of the baseline code.
 # Not under the sanitizers: there one file of it at -O2 took GCC over 20 minutes and 7 GB (the
 # kernels inlined twice, instrumented); under -ffast-math the build does not dispatch, the tests
@@ -103,6 +103,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
   target_compile_definitions(dualquat_tests_dispatch PRIVATE DUALQUAT_ASSERT_THROWS)
   target_compile_options(dualquat_tests_dispatch PRIVATE -O2)
   doctest_discover_tests(dualquat_tests_dispatch TEST_PREFIX "dispatch." PROPERTIES LABELS unit)
+  # Once more with the dispatch capped at AVX2 (test_dispatch.cpp reads the variable), so that
+  # the AVX2 target's loops meet the same tests on a CPU that also has AVX-512.
+  # (TEST_SPEC "*", every test case, only to give this discovery a file name of its own.)
+  doctest_discover_tests(dualquat_tests_dispatch TEST_SPEC "*" TEST_PREFIX "dispatch_avx2."
+    PROPERTIES LABELS unit ENVIRONMENT DUALQUAT_TEST_DISPATCH=avx2)
 endif()
 
 # ---- header self-containment: each header under include/ must compile on its own.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -80,6 +81,39 @@ void edge_pairs(std::vector<DQ<T>>& as, std::vector<DQ<T>>& bs) {
     bs.push_back(-as.front());
 }
 
+/// DUALQUAT_TEST_DISPATCH=avx2 or baseline caps the dispatch for the whole program (set before
+/// any test runs; CTest runs this binary once so and once uncapped).
+const bool test_cap_applied = [] {
+    const char* cap = std::getenv("DUALQUAT_TEST_DISPATCH");
+    if (cap != nullptr && std::string(cap) == "avx2") dq::limit_dispatch(dq::Dispatch::avx2);
+    if (cap != nullptr && std::string(cap) == "baseline")
+        dq::limit_dispatch(dq::Dispatch::baseline);
+    return true;
+}();
+
+/// What the CPU has, read here through the compiler's own CPU check.
+[[maybe_unused]] bool cpu_avx512() {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+}
+[[maybe_unused]] bool cpu_avx2() { return __builtin_cpu_supports("avx2"); }
+
+/// The registers() a dispatching SSE2 build reports under a cap.
+[[maybe_unused]] std::string expected_registers(dq::Dispatch cap) {
+    if (cap == dq::Dispatch::avx512 && cpu_avx512()) return "avx512";
+    if (cap != dq::Dispatch::baseline && cpu_avx2()) return "avx2";
+    return "sse2";
+}
+
+/// Restores the cap it found when it goes out of scope.
+struct CapScope {
+    dq::Dispatch previous;
+    explicit CapScope(dq::Dispatch cap) : previous(dq::limit_dispatch(cap)) {}
+    CapScope(const CapScope&) = delete;
+    CapScope& operator=(const CapScope&) = delete;
+    ~CapScope() { dq::limit_dispatch(previous); }
+};
+
 using dualquat_test::all_ops;
 using dualquat_test::batch_op;
 using dualquat_test::Op;
@@ -90,14 +124,19 @@ using dualquat_test::scalar_op;
 
 TEST_SUITE("dispatch") {
     TEST_CASE("batch::registers() names the registers of the build or of the dispatch target") {
+        CHECK(test_cap_applied);
         const std::string r = dq::batch::registers();
         MESSAGE("batch::registers(): " << r);
-#if DUALQUAT_DISPATCH
-        // What the CPU has, read here through the compiler's own CPU check.
-        const bool avx512 =
-            __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-            __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
-        CHECK(r == (avx512 ? "avx512" : "sse2"));
+#if DUALQUAT_DISPATCH && !defined(__AVX__)
+        CHECK(r == expected_registers(dq::dispatch_limit()));
+        for (const dq::Dispatch cap :
+             {dq::Dispatch::baseline, dq::Dispatch::avx2, dq::Dispatch::avx512}) {
+            const CapScope scope(cap);
+            CHECK(dq::dispatch_limit() == cap);
+            CHECK(std::string(dq::batch::registers()) == expected_registers(cap));
+        }
+#elif DUALQUAT_DISPATCH
+        CHECK(r == (cpu_avx512() ? "avx512" : "avx"));
 #else
         CHECK((r == "avx512" || r == "avx" || r == "sse2" || r == "scalar"));
 #endif
@@ -112,32 +151,39 @@ TEST_SUITE("dispatch") {
 
     TEST_CASE_TEMPLATE(
         "the batch pair kernels give the scalar functions' bits at the branch edges (half-turns, "
-        "dot products of 0, q and -q, tiny and near-pi angles), whatever registers run them",
+        "dot products of 0, q and -q, tiny and near-pi angles), whatever registers run them (each "
+        "cap of limit_dispatch)",
         T, float, double) {
         std::vector<DQ<T>> a, b;
         edge_pairs(a, b);
         const std::size_t n = a.size();
-        MESSAGE(n << " pairs, registers " << std::string(dq::batch::registers()));
         const T ts[] = {T(-0.5), 0, T(0.25), T(0.5), 1, T(1.5)};
         std::vector<T> t(n);
         for (std::size_t i = 0; i < n; ++i) t[i] = ts[i % 6];
-        for (const Op op : all_ops) {
-            for (const T beta : {T(0), T(1), T(2), T(5)}) {
-                if (op != Op::kenlerp && beta != T(0)) continue;
-                const std::string name = op_name(op);
-                CAPTURE(name);
-                CAPTURE(beta);
-                std::vector<DQ<T>> out(n), shared(n);
-                batch_op(op, a.data(), b.data(), t.data(), beta, out.data(), n);
-                batch_op(op, a.data(), b.data(), T(0.5), beta, shared.data(), n);
-                std::size_t differ = 0, differ_shared = 0;
-                for (std::size_t i = 0; i < n; ++i) {
-                    differ += same_bits(out[i], scalar_op(op, a[i], b[i], t[i], beta)) ? 0u : 1u;
-                    differ_shared +=
-                        same_bits(shared[i], scalar_op(op, a[i], b[i], T(0.5), beta)) ? 0u : 1u;
+        for (const dq::Dispatch cap :
+             {dq::Dispatch::baseline, dq::Dispatch::avx2, dq::Dispatch::avx512}) {
+            const CapScope scope(cap);
+            const std::string registers = dq::batch::registers();
+            CAPTURE(registers);
+            for (const Op op : all_ops) {
+                for (const T beta : {T(0), T(1), T(2), T(5)}) {
+                    if (op != Op::kenlerp && beta != T(0)) continue;
+                    const std::string name = op_name(op);
+                    CAPTURE(name);
+                    CAPTURE(beta);
+                    std::vector<DQ<T>> out(n), shared(n);
+                    batch_op(op, a.data(), b.data(), t.data(), beta, out.data(), n);
+                    batch_op(op, a.data(), b.data(), T(0.5), beta, shared.data(), n);
+                    std::size_t differ = 0, differ_shared = 0;
+                    for (std::size_t i = 0; i < n; ++i) {
+                        differ +=
+                            same_bits(out[i], scalar_op(op, a[i], b[i], t[i], beta)) ? 0u : 1u;
+                        differ_shared +=
+                            same_bits(shared[i], scalar_op(op, a[i], b[i], T(0.5), beta)) ? 0u : 1u;
+                    }
+                    CHECK(differ == 0);
+                    CHECK(differ_shared == 0);
                 }
-                CHECK(differ == 0);
-                CHECK(differ_shared == 0);
             }
         }
     }

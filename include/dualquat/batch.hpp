@@ -46,6 +46,7 @@
 #include <dualquat/conversions.hpp>
 #include <dualquat/detail/quaternion_registers.hpp>
 #include <dualquat/detail/simd.hpp>
+#include <dualquat/dispatch.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/interpolation.hpp>
 #include <dualquat/quaternion.hpp>
@@ -432,12 +433,15 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
 }
 
 #if DUALQUAT_DISPATCH
-// The dispatch target: pair_loop_body() for AVX-512's registers (32 of them: two interleaved for
-// the screw kernels, as at -mavx512f), in a function compiled for that instruction set, without
-// contraction (the baseline's bits; DUALQUAT_TARGET_AVX512, detail/simd.hpp), run by
-// dispatched_pair_loop() where the CPU has it. Only this function, what it inlines and the
-// fixup block it calls (pair_block_with_fixups_avx512) contain wider instructions (tests/abi checks that nothing else reachable from baseline code does). No
-// AVX2 target yet (docs/performance.md has what it would gain).
+// The dispatch targets: pair_loop_body() in a function compiled for a wider instruction set,
+// without contraction (the baseline's bits; detail/simd.hpp), run by dispatched_pair_loop()
+// where the CPU has it and limit_dispatch() allows it. AVX-512: its 32 registers, two
+// interleaved for the screw kernels (as at -mavx512f). AVX2, for the CPUs without AVX-512: the
+// screw kernels only, four 32-byte registers interleaved (as at -mavx2); DLB stays on the
+// baseline there (an -mavx2 build's DLB measured slower than SSE2's, docs/performance.md).
+// Only these functions, what they inline and the fixup block they call
+// (pair_block_with_fixups_avx512) contain wider instructions (tests/abi checks that nothing else
+// reachable from baseline code does).
 template <bool PerElement, class Op, class In, class Out, class T>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, const In& a,
                                                                const In& b, const T* t,
@@ -445,11 +449,18 @@ DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void pair_loop_avx512(const Op& op, con
     using V = std::conditional_t<Op::screw, simd::Pack<T, 64, 2>, simd::Pack<T, 64, 1>>;
     pair_loop_body<V, PerElement>(op, a, b, t, out, n);
 }
+template <bool PerElement, class Op, class In, class Out, class T>
+DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void pair_loop_avx2(const Op& op, const In& a, const In& b,
+                                                           const T* t, const Out& out,
+                                                           std::size_t n) {
+    static_assert(Op::screw, "DLB is not dispatched to AVX2 (its fixup block is AVX-512's)");
+    pair_loop_body<simd::Pack<T, 32, 4>, PerElement>(op, a, b, t, out, n);
+}
 /// DLB on float pose arrays dispatches up to this many elements (8 MiB an array): up to there
 /// the wide loop measured faster than the baseline's, over 10^6 elements (bound by memory)
 /// slower (docs/performance.md). A bound on the arrays, not on the CPU's cache sizes.
 inline constexpr std::size_t dispatch_dlb_poses_max = std::size_t{1} << 18;
-/// The dispatch target run, where the CPU has it and the kernel gains from it; false otherwise
+/// A dispatch target run, where the CPU has it and the kernel gains from it; false otherwise
 /// (the caller runs its own loop). DLB on double pose arrays stays on the baseline (in cache it
 /// gained little, bound by memory it lost much), on float ones beyond the bound above.
 template <bool PerElement, class Op, class In, class Out, class T>
@@ -457,8 +468,14 @@ bool dispatched_pair_loop(const Op& op, const In& a, const In& b, const T* t, co
                           std::size_t n) {
     constexpr bool poses_dlb = !Op::screw && In::interleaved;
     if constexpr (!poses_dlb || std::is_same_v<T, float>) {
-        if ((!poses_dlb || n <= dispatch_dlb_poses_max) && cpu_has_avx512()) {
+        if ((!poses_dlb || n <= dispatch_dlb_poses_max) && dispatch_avx512()) {
             pair_loop_avx512<PerElement>(op, a, b, t, out, n);
+            return true;
+        }
+    }
+    if constexpr (Op::screw && simd::target_bytes < 32) {
+        if (dispatch_avx2()) {
+            pair_loop_avx2<PerElement>(op, a, b, t, out, n);
             return true;
         }
     }
@@ -686,15 +703,20 @@ struct PosesAt {
 namespace batch {
 inline namespace DUALQUAT_ABI {
 
-/// @brief The registers the screw kernels (sclerp, seplerp, kenlerp; dlb on component arrays
-/// and on float pose arrays up to 2^18 elements) of this translation unit's configuration run on
-/// this CPU: "avx512" where they dispatch at run time (DUALQUAT_DISPATCH, config.hpp) and the
-/// CPU has AVX-512, else the compile-time instruction set's: "avx512", "avx", "sse2", or
-/// "scalar" (no vector registers). For logs and bug reports.
+/// @brief The registers the screw kernels (sclerp, seplerp, kenlerp) of this translation unit's
+/// configuration run on this CPU now: where they dispatch at run time (DUALQUAT_DISPATCH,
+/// config.hpp), "avx512" on a CPU with AVX-512 and "avx2" on one with AVX2 (as far as
+/// limit_dispatch() allows); else the compile-time instruction set's: "avx512", "avx", "sse2",
+/// or "scalar" (no vector registers). DLB runs on AVX-512 with them (on component arrays, and on
+/// float pose arrays up to 2^18 elements), on AVX2 CPUs on the baseline's. For logs and bug
+/// reports.
 [[nodiscard]] inline const char* registers() noexcept {
 #if DUALQUAT_DISPATCH
-    if (::dualquat::detail::cpu_has_avx512()) {
+    if (::dualquat::detail::dispatch_avx512()) {
         return "avx512";
+    }
+    if (::dualquat::detail::simd::target_bytes < 32 && ::dualquat::detail::dispatch_avx2()) {
+        return "avx2";
     }
 #endif
 #if DUALQUAT_SIMD

@@ -68,11 +68,12 @@
 /// @brief 1 where the batch kernels choose their registers at run time (not to be defined by
 /// users): a build for an older instruction set (the SSE2 of plain -O2) runs `batch::sclerp`,
 /// `seplerp`, `kenlerp` and `dlb` (on component arrays, and on float pose arrays up to 2^18
-/// elements) with AVX-512 registers on a CPU that has them, and the blocks of
-/// `batch::skin_dq` and `skin_dq_scaled` with its 32-byte registers (builds below -mavx): the
-/// same formulas compiled a second time inside a function with a target
-/// attribute, without contraction into fused multiply-adds, so that the results are the
-/// baseline's bits. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`: only then are the
+/// elements) with AVX-512 registers on a CPU that has them, the screw interpolators with AVX2's
+/// registers on a CPU with AVX2 but not AVX-512, and the blocks of `batch::skin_dq` and
+/// `skin_dq_scaled` with 32-byte registers on either (builds below -mavx): the same formulas
+/// compiled again inside functions with a target attribute, without contraction into fused
+/// multiply-adds, so that the results are the baseline's bits. `limit_dispatch()`
+/// (dispatch.hpp) caps the choice. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`: only then are the
 /// kernels inlined into that function), without -ffast-math, below -mavx512f. Define
 /// DUALQUAT_NO_DISPATCH (before the first include) to keep the compile-time instruction set
 /// only. Clang builds do not dispatch (it has no per-function way to turn contraction off).

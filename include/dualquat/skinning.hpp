@@ -37,6 +37,7 @@
 #include <dualquat/config.hpp>
 #include <dualquat/conversions.hpp>
 #include <dualquat/detail/simd.hpp>
+#include <dualquat/dispatch.hpp>
 #include <dualquat/dual_quaternion.hpp>
 #include <dualquat/expected.hpp>
 #include <dualquat/quaternion.hpp>
@@ -867,17 +868,25 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
 
 #if DUALQUAT_DISPATCH && DUALQUAT_SKIN_LANES
 /// The runtime dispatch of the blocks (config.hpp, DUALQUAT_DISPATCH): skin_loop_body() with
-/// AVX's 32-byte registers (as an -mavx build's blocks), in the batch kernels' dispatch target
-/// (AVX-512 without contraction: the baseline's bits), run by skin_loop() where the build is
-/// below AVX and the CPU has AVX-512. Only this function and what it inlines contain AVX
-/// instructions. (A target of AVX2 alone, and 64-byte registers here, were measured and not
-/// taken: docs/skinning.md.)
+/// AVX's 32-byte registers (as an -mavx build's blocks), in one of the batch kernels' dispatch
+/// targets (AVX-512 or AVX2, without contraction: the baseline's bits), run by skin_loop() where
+/// the build is below AVX and the CPU has the target (limit_dispatch() allowing). Only these
+/// functions and what they inline contain AVX instructions. (64-byte registers in the AVX-512
+/// target were measured and not taken: docs/skinning.md.)
 template <std::size_t K, bool Pivot, class T, class I, class Make>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<I, T> inf,
                                                                const SkinInput<T> in,
                                                                const SkinOutput<T> out,
                                                                std::size_t bones, std::size_t n,
                                                                const Make& make) {
+    skin_loop_body<K, true, Pivot, 32, 1>(inf, in, out, bones, n, make);
+}
+template <std::size_t K, bool Pivot, class T, class I, class Make>
+DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void skin_loop_avx2(const Influences<I, T> inf,
+                                                           const SkinInput<T> in,
+                                                           const SkinOutput<T> out,
+                                                           std::size_t bones, std::size_t n,
+                                                           const Make& make) {
     skin_loop_body<K, true, Pivot, 32, 1>(inf, in, out, bones, n, make);
 }
 #endif
@@ -893,8 +902,12 @@ void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutp
 #if DUALQUAT_SKIN_LANES
 #if DUALQUAT_DISPATCH
     if constexpr (Blocks && lanes::bytes < 32) {
-        if (::dualquat::detail::cpu_has_avx512()) {
+        if (::dualquat::detail::dispatch_avx512()) {
             skin_loop_avx512<K, Pivot>(inf, in, out, bones, n, make);
+            return;
+        }
+        if (::dualquat::detail::dispatch_avx2()) {
+            skin_loop_avx2<K, Pivot>(inf, in, out, bones, n, make);
             return;
         }
     }

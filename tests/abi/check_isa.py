@@ -13,7 +13,7 @@ shares one copy of each, whatever library it uses, and no header can give them o
 They are counted and listed apart (a note, not a failure).
 
 With --dispatch (the program built optimizing, where GCC builds dispatch at run time,
-DUALQUAT_DISPATCH): the dispatch targets (the library's pair_loop_avx512 and skin_loop_avx512,
+DUALQUAT_DISPATCH): the dispatch targets (the library's pair_loop_avx512, pair_loop_avx2 and skin_loop_avx512,
 called only after the CPU check) are the allowed exception; they are not followed, and the
 check fails if none is reachable (the dispatch would be gone)."""
 import re
@@ -66,7 +66,7 @@ while stack:
     if qualified_name(f).startswith(("std::", "__gnu_cxx::")):
         std_seen.add(f)
         continue
-    if dispatch and re.search(r"::(pair_loop|skin_loop)_avx512<", qualified_name(f) + "<"):
+    if dispatch and re.search(r"::(pair_loop|skin_loop)_avx(512|2)<", qualified_name(f) + "<"):
         dispatch_targets.add(f)
         continue
     for ins in funcs[f]:

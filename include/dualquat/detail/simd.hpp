@@ -36,6 +36,7 @@
 #include <utility>
 
 #include <dualquat/config.hpp>
+#include <dualquat/dispatch.hpp>
 
 #if DUALQUAT_SIMD && defined(__clang__) && defined(__AVX512F__)
 #include <immintrin.h>  // Clang's 512-bit square root and mask test
@@ -872,16 +873,23 @@ template <class V>
 
 #if DUALQUAT_DISPATCH
 /// @cond INTERNAL
-// The one dispatch target (config.hpp, DUALQUAT_DISPATCH) of the batch and skinning kernels:
-// AVX-512 without contraction into fused multiply-adds, so that the results are the baseline's
-// bits.
+// The dispatch targets (config.hpp, DUALQUAT_DISPATCH) of the batch and skinning kernels, both
+// without contraction into fused multiply-adds, so that the results are the baseline's bits:
+// AVX-512 (turned off explicitly, as AVX-512 implies FMA), and AVX2 (which does not).
 #define DUALQUAT_TARGET_AVX512 \
     __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
+#define DUALQUAT_TARGET_AVX2 __attribute__((target("avx2")))
 /// @endcond
-/// Whether this CPU has the dispatch target (its features as libgcc read them at start-up).
-[[nodiscard]] inline bool cpu_has_avx512() noexcept {
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+/// Whether this CPU has a dispatch target (its features as libgcc read them at start-up) and
+/// limit_dispatch() allows it.
+[[nodiscard]] inline bool dispatch_avx512() noexcept {
+    return ::dualquat::dispatch_limit() >= ::dualquat::Dispatch::avx512 &&
+           __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
            __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+}
+[[nodiscard]] inline bool dispatch_avx2() noexcept {
+    return ::dualquat::dispatch_limit() >= ::dualquat::Dispatch::avx2 &&
+           __builtin_cpu_supports("avx2");
 }
 #endif
 
