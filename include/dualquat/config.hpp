@@ -73,8 +73,9 @@
 /// `skin_dq_scaled` with 32-byte registers on either (builds below -mavx): the same formulas
 /// compiled again inside functions with a target attribute, without contraction into fused
 /// multiply-adds, so that the results are the baseline's bits. `limit_dispatch()`
-/// (dispatch.hpp) caps the choice. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`: only then are the
-/// kernels inlined into that function), without -ffast-math, below -mavx512f. Define
+/// (dispatch.hpp) caps the choice. GCC >= 12 on x86-64, optimizing builds (`__OPTIMIZE__`:
+/// only then are the kernels inlined into that function), without -ffast-math, below
+/// -mavx512f. Define
 /// DUALQUAT_NO_DISPATCH (before the first include) to keep the compile-time instruction set
 /// only. Clang builds do not dispatch (it has no per-function way to turn contraction off).
 ///
