@@ -111,6 +111,8 @@ struct CapScope {
     explicit CapScope(dq::Dispatch cap) : previous(dq::limit_dispatch(cap)) {}
     CapScope(const CapScope&) = delete;
     CapScope& operator=(const CapScope&) = delete;
+    CapScope(CapScope&&) = delete;
+    CapScope& operator=(CapScope&&) = delete;
     ~CapScope() { dq::limit_dispatch(previous); }
 };
 

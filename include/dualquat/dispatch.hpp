@@ -14,9 +14,13 @@ namespace dualquat {
 enum class Dispatch : int { baseline = 0, avx2 = 1, avx512 = 2 };
 
 namespace detail {
-// One object in the whole program, whatever flags each translation unit has (outside the ABI
-// namespace on purpose: a cap set in one file holds for the kernels of every file).
-inline int dispatch_cap = static_cast<int>(Dispatch::avx512);
+/// The cap: one object in the whole program (an inline function's static), whatever flags each
+/// translation unit has (outside the ABI namespace on purpose: a cap set in one file holds for
+/// the kernels of every file). Constant-initialized: no guard on its first use.
+[[nodiscard]] inline int& dispatch_cap() noexcept {
+    static int cap = static_cast<int>(Dispatch::avx512);
+    return cap;
+}
 }  // namespace detail
 
 inline namespace DUALQUAT_ABI {
@@ -30,10 +34,10 @@ inline namespace DUALQUAT_ABI {
 inline Dispatch limit_dispatch(Dispatch max) noexcept {
 #if defined(__GNUC__)
     return static_cast<Dispatch>(
-        __atomic_exchange_n(&detail::dispatch_cap, static_cast<int>(max), __ATOMIC_RELAXED));
+        __atomic_exchange_n(&detail::dispatch_cap(), static_cast<int>(max), __ATOMIC_RELAXED));
 #else
-    const int previous = detail::dispatch_cap;
-    detail::dispatch_cap = static_cast<int>(max);
+    const int previous = detail::dispatch_cap();
+    detail::dispatch_cap() = static_cast<int>(max);
     return static_cast<Dispatch>(previous);
 #endif
 }
@@ -41,9 +45,9 @@ inline Dispatch limit_dispatch(Dispatch max) noexcept {
 /// @brief The cap that limit_dispatch() set last (Dispatch::avx512 if it was never called).
 [[nodiscard]] inline Dispatch dispatch_limit() noexcept {
 #if defined(__GNUC__)
-    return static_cast<Dispatch>(__atomic_load_n(&detail::dispatch_cap, __ATOMIC_RELAXED));
+    return static_cast<Dispatch>(__atomic_load_n(&detail::dispatch_cap(), __ATOMIC_RELAXED));
 #else
-    return static_cast<Dispatch>(detail::dispatch_cap);
+    return static_cast<Dispatch>(detail::dispatch_cap());
 #endif
 }
 
