@@ -46,15 +46,6 @@ void BM_sclerp_batch(benchmark::State& state) {
     });
 }
 
-/// BM_sclerp_batch with the runtime dispatch capped (limit_dispatch): what each dispatch target
-/// gives on this CPU (the same as BM_sclerp_batch where the build does not dispatch).
-template <class T, dq::Dispatch Cap>
-void BM_sclerp_batch_capped(benchmark::State& state) {
-    const dq::Dispatch previous = dq::limit_dispatch(Cap);
-    BM_sclerp_batch<T>(state);
-    dq::limit_dispatch(previous);
-}
-
 template <class T>
 void BM_sclerp_batch_shared_t(benchmark::State& state) {
     const auto& in = inputs<T>();
@@ -265,14 +256,14 @@ const dqbench::Registrar rows{[] {
             .versus("sclerp/dualquat")
             .describe("batch::sclerp, limit_dispatch(Dispatch::avx2)")
             .in_section(s),
-        BM_sclerp_batch_capped<float, dq::Dispatch::avx2>,
-        BM_sclerp_batch_capped<double, dq::Dispatch::avx2>);
+        dqbench::capped<dq::Dispatch::avx2, BM_sclerp_batch<float>>,
+        dqbench::capped<dq::Dispatch::avx2, BM_sclerp_batch<double>>);
     add(Row{"sclerp", "batch_base"}
             .versus("sclerp/dualquat")
             .describe("batch::sclerp, limit_dispatch(Dispatch::baseline)")
             .in_section(s),
-        BM_sclerp_batch_capped<float, dq::Dispatch::baseline>,
-        BM_sclerp_batch_capped<double, dq::Dispatch::baseline>);
+        dqbench::capped<dq::Dispatch::baseline, BM_sclerp_batch<float>>,
+        dqbench::capped<dq::Dispatch::baseline, BM_sclerp_batch<double>>);
     add(Row{"sclerp", "batch_1t"}
             .versus("sclerp/dualquat")
             .describe("batch::sclerp, AoS, one t")

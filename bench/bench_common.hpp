@@ -136,6 +136,15 @@ inline std::vector<Entry>& registry() {
     return entries;
 }
 
+/// Bench with the runtime dispatch capped at Cap (limit_dispatch) while it runs: what that
+/// dispatch target gives on this CPU (Bench's own figure where the build does not dispatch).
+template <dq::Dispatch Cap, BenchFn Bench>
+void capped(benchmark::State& state) {
+    const dq::Dispatch previous = dq::limit_dispatch(Cap);
+    Bench(state);
+    dq::limit_dispatch(previous);
+}
+
 /// One row in both precisions.
 inline void add(const Row& row, BenchFn float_fn, BenchFn double_fn) {
     registry().push_back({row, "float", float_fn});

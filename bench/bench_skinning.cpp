@@ -132,16 +132,6 @@ void BM_skin_dqs(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));
 }
 
-/// BM_skin_dqs with the runtime dispatch capped at AVX2 (limit_dispatch): the AVX2 target's
-/// blocks on a CPU that also has AVX-512 (the same as BM_skin_dqs where it has AVX2 only or the
-/// build does not dispatch).
-template <class T>
-void BM_skin_dqs_avx2(benchmark::State& state) {
-    const dq::Dispatch previous = dq::limit_dispatch(dq::Dispatch::avx2);
-    BM_skin_dqs<T>(state);
-    dq::limit_dispatch(previous);
-}
-
 template <class T>
 void BM_skin_lbs(benchmark::State& state) {
     SkinScene<T>& s = scene<T>();
@@ -289,7 +279,8 @@ const dqbench::Registrar rows{[] {
                      .versus("skin_lbs/dualquat")
                      .describe("skin_dq, limit_dispatch(Dispatch::avx2)")
                      .in_section(s),
-                 BM_skin_dqs_avx2<float>, BM_skin_dqs_avx2<double>);
+                 dqbench::capped<dq::Dispatch::avx2, BM_skin_dqs<float>>,
+                 dqbench::capped<dq::Dispatch::avx2, BM_skin_dqs<double>>);
 #ifdef DUALQUAT_BENCH_HAVE_ASSIMP
     dqbench::registry().push_back(
         {Row{"character_lbs", "dualquat"}.describe("Testwuson.X, 31 frames, LBS 4x4").in_section(s),

@@ -467,14 +467,15 @@ template <bool PerElement, class Op, class In, class Out, class T>
 bool dispatched_pair_loop(const Op& op, const In& a, const In& b, const T* t, const Out& out,
                           std::size_t n) {
     constexpr bool poses_dlb = !Op::screw && In::interleaved;
+    const Dispatch target = dispatch_target();
     if constexpr (!poses_dlb || std::is_same_v<T, float>) {
-        if ((!poses_dlb || n <= dispatch_dlb_poses_max) && dispatch_avx512()) {
+        if ((!poses_dlb || n <= dispatch_dlb_poses_max) && target == Dispatch::avx512) {
             pair_loop_avx512<PerElement>(op, a, b, t, out, n);
             return true;
         }
     }
-    if constexpr (Op::screw && simd::target_bytes < 32) {
-        if (dispatch_avx2()) {
+    if constexpr (Op::screw && simd::target_bytes < 32) {  // (no AVX2 loop compiled above it)
+        if (target == Dispatch::avx2) {
             pair_loop_avx2<PerElement>(op, a, b, t, out, n);
             return true;
         }
@@ -712,11 +713,13 @@ inline namespace DUALQUAT_ABI {
 /// reports.
 [[nodiscard]] inline const char* registers() noexcept {
 #if DUALQUAT_DISPATCH
-    if (::dualquat::detail::dispatch_avx512()) {
-        return "avx512";
-    }
-    if (::dualquat::detail::simd::target_bytes < 32 && ::dualquat::detail::dispatch_avx2()) {
-        return "avx2";
+    switch (::dualquat::detail::dispatch_target()) {
+        case Dispatch::avx512:
+            return "avx512";
+        case Dispatch::avx2:
+            return "avx2";
+        case Dispatch::baseline:
+            break;
     }
 #endif
 #if DUALQUAT_SIMD

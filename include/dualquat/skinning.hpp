@@ -902,11 +902,12 @@ void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutp
 #if DUALQUAT_SKIN_LANES
 #if DUALQUAT_DISPATCH
     if constexpr (Blocks && lanes::bytes < 32) {
-        if (::dualquat::detail::dispatch_avx512()) {
+        const Dispatch target = ::dualquat::detail::dispatch_target();
+        if (target == Dispatch::avx512) {
             skin_loop_avx512<K, Pivot>(inf, in, out, bones, n, make);
             return;
         }
-        if (::dualquat::detail::dispatch_avx2()) {
+        if (target == Dispatch::avx2) {
             skin_loop_avx2<K, Pivot>(inf, in, out, bones, n, make);
             return;
         }

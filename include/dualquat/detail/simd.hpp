@@ -880,16 +880,20 @@ template <class V>
     __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"), optimize("fp-contract=off")))
 #define DUALQUAT_TARGET_AVX2 __attribute__((target("avx2")))
 /// @endcond
-/// Whether this CPU has a dispatch target (its features as libgcc read them at start-up) and
-/// limit_dispatch() allows it.
-[[nodiscard]] inline bool dispatch_avx512() noexcept {
-    return ::dualquat::dispatch_limit() >= ::dualquat::Dispatch::avx512 &&
-           __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
-}
-[[nodiscard]] inline bool dispatch_avx2() noexcept {
-    return ::dualquat::dispatch_limit() >= ::dualquat::Dispatch::avx2 &&
-           __builtin_cpu_supports("avx2");
+/// The dispatch target the kernels run now: the widest that this CPU has (its features as
+/// libgcc read them at start-up), that limit_dispatch() allows and that is wider than the
+/// compile-time target (AVX2 is not, from -mavx on); Dispatch::baseline if none.
+[[nodiscard]] inline Dispatch dispatch_target() noexcept {
+    const Dispatch cap = ::dualquat::dispatch_limit();
+    if (cap >= Dispatch::avx512 && __builtin_cpu_supports("avx512f") &&
+        __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("avx512bw")) {
+        return Dispatch::avx512;
+    }
+    if (simd::target_bytes < 32 && cap >= Dispatch::avx2 && __builtin_cpu_supports("avx2")) {
+        return Dispatch::avx2;
+    }
+    return Dispatch::baseline;
 }
 #endif
 
