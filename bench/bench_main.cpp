@@ -30,6 +30,8 @@
 #include <utility>
 #include <vector>
 
+#include <dualquat/batch.hpp>
+
 #include "bench_common.hpp"
 
 #ifndef DUALQUAT_BENCH_CXX_FLAGS

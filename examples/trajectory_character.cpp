@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <dualquat/dualquat.hpp>
+#include <dualquat/trajectory.hpp>
 
 namespace dq = dualquat;
 using V = dq::Vector3d;

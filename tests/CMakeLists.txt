@@ -28,6 +28,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
     -Wextra -Wpedantic -Wconversion -Wshadow -Wfloat-equal -Wdouble-promotion -Wold-style-cast)
 endif()
 
+# ---- the umbrella header brings no string, container, algorithm or stream header (its compile
+# time: README "Functions"); a heavier one fails the test, not the build.
+add_executable(dualquat_umbrella_light strict/umbrella_light.cpp)
+target_include_directories(dualquat_umbrella_light PRIVATE "${PROJECT_SOURCE_DIR}/include")
+target_compile_features(dualquat_umbrella_light PRIVATE cxx_std_17)
+add_test(NAME strict.umbrella_header_is_light COMMAND dualquat_umbrella_light)
+set_tests_properties(strict.umbrella_header_is_light PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
 # ---- the README's function table names every public function (tools/check_function_table.py).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)

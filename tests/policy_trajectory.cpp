@@ -11,6 +11,7 @@
 #include <doctest/doctest.h>
 
 #include <dualquat/dualquat.hpp>
+#include <dualquat/trajectory.hpp>
 
 namespace dq = dualquat;
 
