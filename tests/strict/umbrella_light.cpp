@@ -4,9 +4,9 @@
 // trajectory and io, which need them, are included by the user). Checked by libstdc++'s include
 // guards at run time, so a heavier umbrella fails this test rather than the build; another
 // standard library skips (exit 77).
-#include <dualquat/dualquat.hpp>
-
 #include <cstdio>
+
+#include <dualquat/dualquat.hpp>
 
 int main() {
 #if defined(__GLIBCXX__)
@@ -26,11 +26,14 @@ int main() {
 #if defined(_GLIBCXX_MEMORY) || defined(_GLIBCXX_FUNCTIONAL)
         "<memory> or <functional>",
 #endif
-        nullptr};
+        nullptr
+    };
     int found = 0;
     for (const char* const* h = heavy; *h != nullptr; ++h, ++found) {
-        std::printf("<dualquat/dualquat.hpp> includes %s: move what needs it out of the umbrella "
-                    "header\n", *h);
+        std::printf(
+            "<dualquat/dualquat.hpp> includes %s: move what needs it out of the umbrella "
+            "header\n",
+            *h);
     }
     // The umbrella's functions are there (an empty header would pass the guards vacuously).
     const dualquat::DualQuaternionf a = dualquat::DualQuaternionf::identity();
