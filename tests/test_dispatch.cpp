@@ -4,6 +4,7 @@
 // dot products of exactly 0, q and -q, the series thresholds) where a different rounding in the
 // dispatched code would flip a decision: the results must be the baseline's bits.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -191,12 +192,15 @@ TEST_SUITE("dispatch") {
     }
 
     TEST_CASE_TEMPLATE(
-        "batch::dlb on pose arrays gives the scalar bits on both sides of the size up to which it "
-        "dispatches (2^18 float poses)",
+        "batch::dlb on pose arrays gives the scalar bits, and the bits of short calls, on both "
+        "sides of the sizes where its loop changes (2^18 float poses: the dispatch; 2^15 double "
+        "poses with 64-byte registers: four lanes)",
         T, float, double) {
         std::vector<DQ<T>> ea, eb;
         edge_pairs(ea, eb);
-        for (const std::size_t n : {std::size_t{1} << 18, (std::size_t{1} << 18) + 1}) {
+        const std::size_t edge = std::is_same_v<T, float> ? dq::detail::dispatch_dlb_poses_max
+                                                          : dq::detail::wide_dlb_double_poses_max;
+        for (const std::size_t n : {edge, edge + 1}) {
             CAPTURE(n);
             std::vector<DQ<T>> a(n), b(n), out(n);
             std::vector<T> t(n);
@@ -206,11 +210,20 @@ TEST_SUITE("dispatch") {
                 t[i] = T(i % 9) / T(8);
             }
             dq::batch::dlb(a.data(), b.data(), t.data(), out.data(), n);
-            std::size_t differ = 0;
+            // The same elements in calls of 1000 (the loop for short arrays): equal bits also
+            // where the batch and the scalar function contract differently (-march=native).
+            std::vector<DQ<T>> chunked(n);
+            for (std::size_t i = 0; i < n; i += 1000) {
+                dq::batch::dlb(a.data() + i, b.data() + i, t.data() + i, chunked.data() + i,
+                               std::min<std::size_t>(1000, n - i));
+            }
+            std::size_t differ = 0, differ_chunked = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 differ += same_bits(out[i], dq::dlb(a[i], b[i], t[i])) ? 0u : 1u;
+                differ_chunked += same_bits(out[i], chunked[i]) ? 0u : 1u;
             }
             CHECK(differ == 0);
+            CHECK(differ_chunked == 0);
         }
     }
 }

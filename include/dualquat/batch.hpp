@@ -432,6 +432,14 @@ void pair_loop(const Op& op, const In& a, const In& b, const simd::value_t<V>* t
     pair_loop_body<V, PerElement>(op, a, b, t, out, n);
 }
 
+/// DLB on float pose arrays dispatches up to this many elements (8 MiB an array): up to there
+/// the wide loop measured faster than the baseline's, over 10^6 elements (bound by memory)
+/// slower (docs/performance.md). A bound on the arrays, not on the CPU's cache sizes.
+inline constexpr std::size_t dispatch_dlb_poses_max = std::size_t{1} << 18;
+/// DLB on double pose arrays with 64-byte registers runs them up to this many elements (2 MiB an
+/// array), four 32-byte lanes beyond (checked_pair_loop()).
+inline constexpr std::size_t wide_dlb_double_poses_max = std::size_t{1} << 15;
+
 #if DUALQUAT_DISPATCH
 // The dispatch targets: pair_loop_body() in a function compiled for a wider instruction set,
 // without contraction (the baseline's bits; detail/simd.hpp), run by dispatched_pair_loop()
@@ -456,10 +464,6 @@ DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void pair_loop_avx2(const Op& op, const I
     static_assert(Op::screw, "DLB is not dispatched to AVX2 (its fixup block is AVX-512's)");
     pair_loop_body<simd::Pack<T, 32, 4>, PerElement>(op, a, b, t, out, n);
 }
-/// DLB on float pose arrays dispatches up to this many elements (8 MiB an array): up to there
-/// the wide loop measured faster than the baseline's, over 10^6 elements (bound by memory)
-/// slower (docs/performance.md). A bound on the arrays, not on the CPU's cache sizes.
-inline constexpr std::size_t dispatch_dlb_poses_max = std::size_t{1} << 18;
 /// A dispatch target run, where the CPU has it and the kernel gains from it; false otherwise
 /// (the caller runs its own loop). DLB on double pose arrays stays on the baseline (in cache it
 /// gained little, bound by memory it lost much), on float ones beyond the bound above.
@@ -590,6 +594,19 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
             }
         }
         return;
+    }
+#endif
+#if DUALQUAT_SIMD
+    // DLB on long double pose arrays with 64-byte registers (a -mavx512f build): the loop of
+    // eight lanes took 1.2-1.6x the scalar loop's time over 10^5 elements and more (bound by
+    // memory; the cause not found), the loop of four 32-byte lanes 0.8-0.9x; in cache the eight
+    // lanes are faster (docs/performance.md).
+    if constexpr (!Op::screw && In::interleaved && std::is_same_v<T, double> &&
+                  simd::register_bytes == 64) {
+        if (n > wide_dlb_double_poses_max) {
+            pair_loop<simd::Pack<T, 32, 1>, PerElement>(op, a, b, t, out, n);
+            return;
+        }
     }
 #endif
     using V = std::conditional_t<Op::screw, LongLanes<T>, ShortLanes<T>>;
