@@ -198,8 +198,8 @@ TEST_SUITE("dispatch") {
         T, float, double) {
         std::vector<DQ<T>> ea, eb;
         edge_pairs(ea, eb);
-        const std::size_t edge = std::is_same_v<T, float> ? dq::detail::dispatch_dlb_poses_max
-                                                          : dq::detail::wide_dlb_double_poses_max;
+        // batch.hpp's dispatch_dlb_poses_max and wide_dlb_double_poses_max.
+        const std::size_t edge = std::size_t{1} << (std::is_same_v<T, float> ? 18 : 15);
         for (const std::size_t n : {edge, edge + 1}) {
             CAPTURE(n);
             std::vector<DQ<T>> a(n), b(n), out(n);

@@ -597,10 +597,9 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     }
 #endif
 #if DUALQUAT_SIMD
-    // DLB on long double pose arrays with 64-byte registers (a -mavx512f build): the loop of
-    // eight lanes took 1.2-1.6x the scalar loop's time over 10^5 elements and more (bound by
-    // memory; the cause not found), the loop of four 32-byte lanes 0.8-0.9x; in cache the eight
-    // lanes are faster (docs/performance.md).
+    // DLB on long double pose arrays with 64-byte registers (a -mavx512f build): bound by
+    // memory, the loop of eight lanes measured slower than the scalar loop and the loop of four
+    // 32-byte lanes faster; in cache the eight lanes are the faster (docs/performance.md).
     if constexpr (!Op::screw && In::interleaved && std::is_same_v<T, double> &&
                   simd::register_bytes == 64) {
         if (n > wide_dlb_double_poses_max) {

@@ -17,7 +17,7 @@
 /// domain; 8.3: the mean and its convergence). Kavan, Collins, Žára, O'Sullivan, "Geometric Skinning with Approximate Dual
 /// Quaternion Blending", ACM TOG 27(4), 2008 (DLB and DIB).
 
-#include <array>  // std::size, std::data (also declared here; <iterator> costs a TU 3x as much)
+#include <array>  // std::size, std::data (also declared here; <iterator> is much heavier to compile)
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
