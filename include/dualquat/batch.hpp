@@ -597,9 +597,10 @@ void checked_pair_loop(const char* name, const Op& op, const In& a, const In& b,
     }
 #endif
 #if DUALQUAT_SIMD
-    // DLB on long double pose arrays with 64-byte registers (a -mavx512f build): bound by
-    // memory, the loop of eight lanes measured slower than the scalar loop and the loop of four
-    // 32-byte lanes faster; in cache the eight lanes are the faster (docs/performance.md).
+    // DLB on double pose arrays beyond the bound, with 64-byte registers (a -mavx512f build):
+    // bound by memory, the loop of eight lanes measured slower than the scalar loop and the loop
+    // of four 32-byte lanes faster; in cache the eight lanes are the faster
+    // (docs/performance.md).
     if constexpr (!Op::screw && In::interleaved && std::is_same_v<T, double> &&
                   simd::register_bytes == 64) {
         if (n > wide_dlb_double_poses_max) {
