@@ -218,8 +218,9 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
 template <std::size_t K, std::size_t L, class A>
 struct BlockInfluences {
     std::uint32_t bone[K][L];
-    std::uint32_t pivot_bone[L];
+    std::uint32_t pivot_bone[L];  ///< one vertex and double blocks
     A w[K];
+    A pivot_j;  ///< float blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
 };
@@ -579,23 +580,35 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         }
     }
     if constexpr (Pivot) {
+        // Float blocks keep the pivot's influence j in lanes (its bone is then selected among the
+        // fetched ones, BlockBones::pivot()); double blocks, whose bones are gathered element by
+        // element, look its index up per lane.
         using Bits = simd::reg_bits_t<T, W>;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
+        P pivot_j = simd::splat<P>(T(0));
         Bits pivot[R]{};  // the influence, 0..K-1
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 1; j < K; ++j) {
             const P a = simd::abs(v.w[j]);
             const auto larger = a > pivot_w;
             pivot_w = simd::select(larger, a, pivot_w);
-            simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-                pivot[k] =
-                    (larger.p[k] & static_cast<simd::bits_t<T>>(j)) | (pivot[k] & ~larger.p[k]);
-            });
+            if constexpr (std::is_same_v<T, float>) {
+                pivot_j = simd::select(larger, simd::splat<P>(T(j)), pivot_j);
+            } else {
+                simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+                    pivot[k] =
+                        (larger.p[k] & static_cast<simd::bits_t<T>>(j)) | (pivot[k] & ~larger.p[k]);
+                });
+            }
             total = total + v.w[j];
         }
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t l = 0; l < L; ++l) {
-            v.pivot_bone[l] = v.bone[pivot[l / P::lanes_per_reg][l % P::lanes_per_reg]][l];
+        if constexpr (std::is_same_v<T, float>) {
+            v.pivot_j = pivot_j;
+        } else {
+            DUALQUAT_SKIN_UNROLL
+            for (std::size_t l = 0; l < L; ++l) {
+                v.pivot_bone[l] = v.bone[pivot[l / P::lanes_per_reg][l % P::lanes_per_reg]][l];
+            }
         }
         v.pivot_w = pivot_w;
         v.total = total;
@@ -774,6 +787,30 @@ struct ScaledMap {
     }
 };
 
+/// select(m, a, b) of every component of a quaternion, a pose or a 3x3 matrix in lanes.
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE Quaternion<A> select_parts(const M& m, const Quaternion<A>& a,
+                                                         const Quaternion<A>& b) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return {simd::select(m, a.w, b.w), simd::select(m, a.x, b.x), simd::select(m, a.y, b.y),
+            simd::select(m, a.z, b.z)};
+}
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> select_parts(const M& m, const DualQuaternion<A>& a,
+                                                             const DualQuaternion<A>& b) noexcept {
+    return {select_parts(m, a.real, b.real), select_parts(m, a.dual, b.dual)};
+}
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> select_parts(const M& m, const Matrix3x3<A>& a,
+                                                        const Matrix3x3<A>& b) noexcept {
+    Matrix3x3<A> r{};
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t e = 0; e < 9; ++e) {
+        r[e] = ::dualquat::detail::simd::select(m, a[e], b[e]);
+    }
+    return r;
+}
+
 /// What each kernel reads of its palette for a block: a bone(j) of every lane's influence j and
 /// the pivot's, fetched in lanes.
 template <class A, std::size_t K, std::size_t L, class P>
@@ -783,13 +820,42 @@ struct BlockBones {
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
         return at(v.bone[j]);
     }
-    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept { return at(v.pivot_bone); }
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
+        if constexpr (picks_pivot) {
+            return picked_pivot<P>();
+        } else {
+            return at(v.pivot_bone);
+        }
+    }
     /// The pivot's real part (a palette of poses).
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot_real() const noexcept {
-        return at<decltype(P::real)>(v.pivot_bone);
+        if constexpr (picks_pivot) {
+            return picked_pivot<decltype(P::real)>();
+        } else {
+            return at<decltype(P::real)>(v.pivot_bone);
+        }
     }
 
 private:
+    /// Float blocks: the pivot is the influence j = pivot_j of each lane, selected among the
+    /// influences' bones, which the blend fetches anyway (the same loads and transpositions:
+    /// the compiler keeps one of each), instead of an index looked up per lane and a fetch more.
+    static constexpr bool picks_pivot =
+        !std::is_floating_point_v<A> && std::is_same_v<::dualquat::detail::simd::value_t<A>, float>;
+    template <class Part>
+    [[nodiscard]] DUALQUAT_INLINE auto picked_pivot() const noexcept {
+        namespace simd = ::dualquat::detail::simd;
+        using T = simd::value_t<A>;
+        auto r = at<Part>(v.bone[0]);
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 1; j < K; ++j) {
+            const A jj = simd::splat<A>(T(j));
+            r = select_parts(simd::mask_and(v.pivot_j <= jj, v.pivot_j >= jj), at<Part>(v.bone[j]),
+                             r);
+        }
+        return r;
+    }
+
     /// Lane l: the bone index[l], whole (Part = P) or its real part.
     template <class Part = P>
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) at(
