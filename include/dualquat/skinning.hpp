@@ -838,8 +838,9 @@ struct BlockBones {
 
 private:
     /// Float blocks: the pivot is the influence j = pivot_j of each lane, selected among the
-    /// influences' bones, which the blend fetches anyway (the same loads and transpositions:
-    /// the compiler keeps one of each), instead of an index looked up per lane and a fetch more.
+    /// influences' bones, which the blend fetches anyway (the same loads and transpositions,
+    /// which the compiler may share), instead of an index looked up per lane and a fetch of its
+    /// own (measured faster: docs/skinning.md).
     static constexpr bool picks_pivot =
         !std::is_floating_point_v<A> && std::is_same_v<::dualquat::detail::simd::value_t<A>, float>;
     template <class Part>
