@@ -223,6 +223,11 @@ struct BlockInfluences {
     A pivot_j;  ///< float blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
+    /// Float blocks select the pivot's bone among the influences' by pivot_j (BlockBones);
+    /// one vertex and double blocks, whose bones are gathered element by element, read
+    /// pivot_bone.
+    static constexpr bool selects_pivot =
+        !std::is_floating_point_v<A> && std::is_same_v<::dualquat::detail::simd::value_t<A>, float>;
 };
 
 /// The index clamped into the palette (bones - 1 for one beyond it: with checks off a bad index
@@ -580,9 +585,8 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         }
     }
     if constexpr (Pivot) {
-        // Float blocks keep the pivot's influence j in lanes (its bone is then selected among the
-        // fetched ones, BlockBones::pivot()); double blocks, whose bones are gathered element by
-        // element, look its index up per lane.
+        // The pivot's influence j in lanes, or its bone index per lane (selects_pivot).
+        constexpr bool in_lanes = BlockInfluences<K, L, P>::selects_pivot;
         using Bits = simd::reg_bits_t<T, W>;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
         P pivot_j = simd::splat<P>(T(0));
@@ -592,7 +596,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             const P a = simd::abs(v.w[j]);
             const auto larger = a > pivot_w;
             pivot_w = simd::select(larger, a, pivot_w);
-            if constexpr (std::is_same_v<T, float>) {
+            if constexpr (in_lanes) {
                 pivot_j = simd::select(larger, simd::splat<P>(T(j)), pivot_j);
             } else {
                 simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
@@ -602,7 +606,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             }
             total = total + v.w[j];
         }
-        if constexpr (std::is_same_v<T, float>) {
+        if constexpr (in_lanes) {
             v.pivot_j = pivot_j;
         } else {
             DUALQUAT_SKIN_UNROLL
@@ -841,8 +845,7 @@ private:
     /// influences' bones, which the blend fetches anyway (the same loads and transpositions,
     /// which the compiler may share), instead of an index looked up per lane and a fetch of its
     /// own (measured faster: docs/skinning.md).
-    static constexpr bool picks_pivot =
-        !std::is_floating_point_v<A> && std::is_same_v<::dualquat::detail::simd::value_t<A>, float>;
+    static constexpr bool picks_pivot = BlockInfluences<K, L, A>::selects_pivot;
     template <class Part>
     [[nodiscard]] DUALQUAT_INLINE auto picked_pivot() const noexcept {
         namespace simd = ::dualquat::detail::simd;
