@@ -210,15 +210,27 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
 // ---- a block of L vertices: their influences, one array per influence, lane l for vertex i + l
 // (L = 1: one vertex; L > 1: one vertex per lane of a SIMD pack).
 
-/// The block's influences: bone indices (clamped into the palette, so that with checks off a bad
-/// index reads a wrong bone, never outside the palette), weights, and, for the kernels that need
+/// The block's influences: bone indices (so that with checks off a bad index reads a wrong bone,
+/// never outside the palette: one vertex's clamped, a block's read from the mesh once
+/// in_palette() found them all inside), weights, and, for the kernels that need
 /// them (DQS, not LBS), the pivot (the first influence of the largest weight, docs/math.md §8.1:
 /// |b_r| >= max w_j) and the sum of the weights. A is the lane type: lane l of a value belongs
 /// to vertex i + l.
-template <std::size_t K, std::size_t L, class A>
+template <std::size_t K, std::size_t L, class A, class I>
 struct BlockInfluences {
-    std::uint32_t bone[K][L];
+    std::uint32_t clamped[K];     ///< one vertex: its bone indices, clamped
+    const I* indices;             ///< blocks: the first vertex's, each < bones (in_palette())
+    std::size_t index_stride;     ///< blocks
     std::uint32_t pivot_bone[L];  ///< one vertex and double blocks
+    /// The bone index of lane l's influence j (a block's read from the mesh where it is used:
+    /// copied into the block, they would be stored and loaded again).
+    [[nodiscard]] DUALQUAT_INLINE std::uint32_t bone(std::size_t j, std::size_t l) const noexcept {
+        if constexpr (L == 1) {
+            return clamped[j];
+        } else {
+            return static_cast<std::uint32_t>(element(indices, index_stride, l)[j]);
+        }
+    }
     A w[K];
     A pivot_j;  ///< float blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
@@ -248,7 +260,7 @@ template <class I>
 /// precondition) the order of their bits with the sign cleared is their order, -0 = +0.
 template <bool Pivot, std::size_t K, class I, class T>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
-                                     BlockInfluences<K, 1, T>& v) {
+                                     BlockInfluences<K, 1, T, I>& v) {
     const I* idx = element(inf.indices, inf.index_stride, i);
     const T* w = element(inf.weights, inf.weight_stride, i);
     using Bits = ::dualquat::detail::simd::bits_t<T>;
@@ -260,7 +272,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     for (std::size_t j = 0; j < K; ++j) {
         const std::uint32_t b = clamp_bone(idx[j], bones);
         const T wj = w[j];
-        v.bone[j][0] = b;
+        v.clamped[j] = b;
         v.w[j] = wj;
         if constexpr (Pivot) {
             const Bits wb = __builtin_bit_cast(Bits, wj) & magnitude;
@@ -344,6 +356,53 @@ using Pair = simd::reg_t<double, 16>;  // 8 bytes (x, y) moved as one
     const Reg4 lo = __builtin_bit_cast(Reg4, Pair{xy, 0.0});
     const Reg4 hi{p[2], 0.0f, 0.0f, 0.0f};
     return __builtin_shufflevector(lo, hi, 0, 1, 4, 5);
+}
+/// Whether every bone index of vertices i .. i + L - 1 is < bones: a comparison a vertex in
+/// registers, where clamping each index (clamp_bone()) took a compare and a move. A block with
+/// an index outside (checks off, a bad mesh) runs vertex by vertex, with clamp_bone().
+template <std::size_t K, std::size_t L, class I, class T>
+[[nodiscard]] DUALQUAT_INLINE bool in_palette(const Influences<I, T>& inf, std::size_t i,
+                                              std::size_t bones) noexcept {
+    static_assert(std::is_unsigned_v<I> && sizeof(I) <= 4);
+    if (bones - 1 >= static_cast<std::size_t>(std::numeric_limits<I>::max())) {
+        return true;  // every I is a bone
+    }
+    // 16-byte chunks of a vertex's indices. (Element types that depend on I: GCC drops
+    // vector_size from a non-dependent one here.)
+    using Row __attribute__((vector_size(16))) = I;
+    using Words __attribute__((vector_size(16))) =
+        std::conditional_t<sizeof(I) != 0, std::uint64_t, I>;
+    constexpr std::size_t per = 16 / sizeof(I);
+    const Row last = Row{} + static_cast<I>(bones - 1);
+    // Chunk c as one load where it is 8 or 16 bytes (a memcpy into the vector itself makes GCC
+    // store the indices and reload them wider, a failed store forwarding).
+    const auto chunk = [&](const I* idx, std::size_t c) DUALQUAT_LAMBDA_INLINE {
+        const std::size_t count = K - c * per < per ? K - c * per : per;
+        Row r{};
+        if (count * sizeof(I) == 16) {
+            std::memcpy(&r, idx + c * per, 16);
+        } else if (count * sizeof(I) == 8) {
+            std::uint64_t x = 0;
+            std::memcpy(&x, idx + c * per, 8);
+            r = __builtin_bit_cast(Row, Words{x});
+        } else {
+            for (std::size_t j = 0; j < count; ++j) {
+                r[j] = idx[c * per + j];
+            }
+        }
+        return r;
+    };
+    Row outside{};
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t l = 0; l < L; ++l) {
+        const I* idx = element(inf.indices, inf.index_stride, i + l);
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t c = 0; c * per < K; ++c) {
+            outside |= static_cast<Row>(chunk(idx, c) > last);
+        }
+    }
+    const Words w = __builtin_bit_cast(Words, outside);
+    return (w[0] | w[1]) == 0;
 }
 /// x, y, z of r to p (12 bytes: what follows z is kept).
 DUALQUAT_INLINE void store3(float* p, const Reg4& r) noexcept {
@@ -554,20 +613,16 @@ struct Lanes<lanes::simd::Pack<double, W, R>> {
 /// per-vertex dependency chain.
 template <bool Pivot, std::size_t K, std::size_t L, class I, class T, std::size_t W, std::size_t R>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
-                                     BlockInfluences<K, L, lanes::simd::Pack<T, W, R>>& v) {
+                                     BlockInfluences<K, L, lanes::simd::Pack<T, W, R>, I>& v) {
     namespace simd = lanes::simd;
     using P = simd::Pack<T, W, R>;
     const auto weights = [&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
         return element(inf.weights, inf.weight_stride, i + l);
     };
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t l = 0; l < L; ++l) {
-        const I* idx = element(inf.indices, inf.index_stride, i + l);
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t j = 0; j < K; ++j) {
-            v.bone[j][l] = clamp_bone(idx[j], bones);
-        }
-    }
+    // Every index < bones: skin_loop_body() runs a block only after lanes::in_palette().
+    static_cast<void>(bones);
+    v.indices = element(inf.indices, inf.index_stride, i);
+    v.index_stride = inf.index_stride;
     if constexpr (std::is_same_v<T, float> && K % 4 == 0) {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; j += 4) {
@@ -586,7 +641,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     }
     if constexpr (Pivot) {
         // The pivot's influence j in lanes, or its bone index per lane (selects_pivot).
-        constexpr bool in_lanes = BlockInfluences<K, L, P>::selects_pivot;
+        constexpr bool in_lanes = BlockInfluences<K, L, P, I>::selects_pivot;
         using Bits = simd::reg_bits_t<T, W>;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
         P pivot_j = simd::splat<P>(T(0));
@@ -611,7 +666,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         } else {
             DUALQUAT_SKIN_UNROLL
             for (std::size_t l = 0; l < L; ++l) {
-                v.pivot_bone[l] = v.bone[pivot[l / P::lanes_per_reg][l % P::lanes_per_reg]][l];
+                v.pivot_bone[l] = v.bone(pivot[l / P::lanes_per_reg][l % P::lanes_per_reg], l);
             }
         }
         v.pivot_w = pivot_w;
@@ -817,18 +872,18 @@ template <class M, class A>
 
 /// What each kernel reads of its palette for a block: a bone(j) of every lane's influence j and
 /// the pivot's, fetched in lanes.
-template <class A, std::size_t K, std::size_t L, class P>
+template <class A, std::size_t K, std::size_t L, class P, class I>
 struct BlockBones {
     const P* palette;
-    const BlockInfluences<K, L, A>& v;
+    const BlockInfluences<K, L, A, I>& v;
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
-        return at(v.bone[j]);
+        return at(bone_index(j));
     }
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
         if constexpr (picks_pivot) {
             return picked_pivot<P>();
         } else {
-            return at(v.pivot_bone);
+            return at(pivot_index());
         }
     }
     /// The pivot's real part (a palette of poses).
@@ -836,7 +891,7 @@ struct BlockBones {
         if constexpr (picks_pivot) {
             return picked_pivot<decltype(P::real)>();
         } else {
-            return at<decltype(P::real)>(v.pivot_bone);
+            return at<decltype(P::real)>(pivot_index());
         }
     }
 
@@ -845,27 +900,33 @@ private:
     /// influences' bones, which the blend fetches anyway (the same loads and transpositions,
     /// which the compiler may share), instead of an index looked up per lane and a fetch of its
     /// own (measured faster: docs/skinning.md).
-    static constexpr bool picks_pivot = BlockInfluences<K, L, A>::selects_pivot;
+    static constexpr bool picks_pivot = BlockInfluences<K, L, A, I>::selects_pivot;
     template <class Part>
     [[nodiscard]] DUALQUAT_INLINE auto picked_pivot() const noexcept {
         namespace simd = ::dualquat::detail::simd;
         using T = simd::value_t<A>;
-        auto r = at<Part>(v.bone[0]);
+        auto r = at<Part>(bone_index(0));
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 1; j < K; ++j) {
             const A jj = simd::splat<A>(T(j));
-            r = select_parts(simd::mask_and(v.pivot_j <= jj, v.pivot_j >= jj), at<Part>(v.bone[j]),
-                             r);
+            r = select_parts(simd::mask_and(v.pivot_j <= jj, v.pivot_j >= jj),
+                             at<Part>(bone_index(j)), r);
         }
         return r;
     }
 
-    /// Lane l: the bone index[l], whole (Part = P) or its real part.
-    template <class Part = P>
-    [[nodiscard]] DUALQUAT_INLINE decltype(auto) at(
-        const std::uint32_t (&index)[L]) const noexcept {
+    /// Lane l's bone index of influence j, of the pivot.
+    [[nodiscard]] DUALQUAT_INLINE auto bone_index(std::size_t j) const noexcept {
+        return [this, j](std::size_t l) DUALQUAT_LAMBDA_INLINE { return v.bone(j, l); };
+    }
+    [[nodiscard]] DUALQUAT_INLINE auto pivot_index() const noexcept {
+        return [this](std::size_t l) DUALQUAT_LAMBDA_INLINE { return v.pivot_bone[l]; };
+    }
+    /// Lane l: the bone index_of(l), whole (Part = P) or its real part.
+    template <class Part = P, class IndexOf>
+    [[nodiscard]] DUALQUAT_INLINE decltype(auto) at(const IndexOf& index_of) const noexcept {
         return Lanes<A>::template fetch<Part>([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
-            const P& b = palette[index[l]];
+            const P& b = palette[index_of(l)];
             if constexpr (std::is_same_v<Part, P>) {
                 return &b;
             } else {
@@ -876,10 +937,10 @@ private:
 };
 
 /// The blended DQS map of the block (dq_pose()), from a palette of poses.
-template <class A, std::size_t K, std::size_t L, class T>
+template <class A, std::size_t K, std::size_t L, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE DqMap<A> block_pose(const DualQuaternion<T>* palette,
-                                                  const BlockInfluences<K, L, A>& v) noexcept {
-    const BlockBones<A, K, L, DualQuaternion<T>> bones{palette, v};
+                                                  const BlockInfluences<K, L, A, I>& v) noexcept {
+    const BlockBones<A, K, L, DualQuaternion<T>, I> bones{palette, v};
     return dq_pose<K>([&](std::size_t j)
                           DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
                       v.w, bones.pivot_real(),
@@ -897,7 +958,7 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     using L = Lanes<A>;
     // load_influences() writes every member that make() reads; value-initialized here, the block
     // would first be zeroed by stores that the compiler does not remove.
-    BlockInfluences<K, L::count, A> v;  // NOLINT(cppcoreguidelines-pro-type-member-init)
+    BlockInfluences<K, L::count, A, I> v;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     load_influences<Pivot>(inf, i, bones, v);
     const auto map = make(v);
     L::store(out.positions, i, map.point(L::load(in.positions, i)));
@@ -906,6 +967,18 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     }
     if (has.tangents) {
         L::store(out.tangents, i, map.tangent(L::load(in.tangents, i)));
+    }
+}
+
+/// Vertices first .. last - 1 one at a time, out of line: a block whose indices are not all in
+/// the palette (checks off, a bad mesh), which clamp_bone() then clamps. The streams by value:
+/// by reference, the caller's would be reloaded after each of its stores.
+template <std::size_t K, bool Pivot, class T, class I, class Make>
+DUALQUAT_NOINLINE void skin_vertices(const Influences<I, T> inf, const SkinInput<T> in,
+                                     const SkinOutput<T> out, std::size_t bones, std::size_t first,
+                                     std::size_t last, Present has, const Make& make) {
+    for (std::size_t i = first; i < last; ++i) {
+        skin_block<K, Pivot, T>(inf, in, out, bones, i, has, make);
     }
 }
 
@@ -927,7 +1000,11 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
         constexpr std::size_t lanes = Lanes<P>::count;
         blocks_end = n - n % lanes;
         for (std::size_t i = 0; i < blocks_end; i += lanes) {
-            skin_block<K, Pivot, P>(inf, in, out, bones, i, has, make);
+            if (lanes::in_palette<K, lanes>(inf, i, bones)) {
+                skin_block<K, Pivot, P>(inf, in, out, bones, i, has, make);
+            } else {
+                skin_vertices<K, Pivot>(inf, in, out, bones, i, i + lanes, has, make);
+            }
         }
     }
 #endif
@@ -1002,11 +1079,11 @@ void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
 /// The block's two-phase map: phase 1, linear, S = sum_j (w_j / W) S_j (where the pivot's
 /// weight is W, one bone, that bone's S_j itself, as for the pose); phase 2, the DLB of the
 /// rigid parts.
-template <class A, std::size_t K, std::size_t L, class T>
+template <class A, std::size_t K, std::size_t L, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE ScaledMap<A> block_scaled(
     const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
-    const BlockInfluences<K, L, A>& v) noexcept {
-    const BlockBones<A, K, L, Matrix3x3<T>> s_of{scale_shear, v};
+    const BlockInfluences<K, L, A, I>& v) noexcept {
+    const BlockBones<A, K, L, Matrix3x3<T>, I> s_of{scale_shear, v};
     Matrix3x3<A> s = matrix_sum<K>(
         [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, v.w);
     const A inv = T(1) / v.total;
@@ -1067,21 +1144,21 @@ struct ColumnsMap {
 };
 /// sum_j w_j R_j of the four T at offset o of each influence's bone: a column (4x4) or a row
 /// (3x4) of the blended matrix, in influence order.
-template <std::size_t K, class M, class T>
+template <std::size_t K, class M, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE lanes::Row<T> blended_row(const M* palette,
-                                                        const BlockInfluences<K, 1, T>& v,
+                                                        const BlockInfluences<K, 1, T, I>& v,
                                                         std::size_t o) noexcept {
     using R = lanes::Row<T>;
-    R r = v.w[0] * lanes::simd::load<R>(palette[v.bone[0][0]].data() + o);
+    R r = v.w[0] * lanes::simd::load<R>(palette[v.clamped[0]].data() + o);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
-        r = r + v.w[j] * lanes::simd::load<R>(palette[v.bone[j][0]].data() + o);
+        r = r + v.w[j] * lanes::simd::load<R>(palette[v.clamped[j]].data() + o);
     }
     return r;
 }
-template <std::size_t K, class M, class T>
+template <std::size_t K, class M, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE ColumnsMap<T> lbs_columns(
-    const M* palette, const BlockInfluences<K, 1, T>& v) noexcept {
+    const M* palette, const BlockInfluences<K, 1, T, I>& v) noexcept {
     if constexpr (std::is_same_v<M, std::array<T, 16>>) {
         return {{blended_row(palette, v, 0), blended_row(palette, v, 4), blended_row(palette, v, 8),
                  blended_row(palette, v, 12)}};
@@ -1115,16 +1192,16 @@ template <std::size_t K, class M, class T>
 
 /// The block's LBS map: the blended matrix sum_j w_j M_j (float with SIMD: its columns in one
 /// register, lbs_columns()).
-template <class A, std::size_t K, std::size_t L, class M>
+template <class A, std::size_t K, std::size_t L, class M, class I>
 [[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette,
-                                             const BlockInfluences<K, L, A>& v) noexcept {
+                                             const BlockInfluences<K, L, A, I>& v) noexcept {
 #if DUALQUAT_SKIN_LANES
     if constexpr (std::is_floating_point_v<A>) {
         return lbs_columns(palette, v);
     } else
 #endif
     {
-        const BlockBones<A, K, L, M> m_of{palette, v};
+        const BlockBones<A, K, L, M, I> m_of{palette, v};
         return LbsMap<A>{matrix_sum<K>(
             [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return m_of.bone(j); },
             v.w)};
