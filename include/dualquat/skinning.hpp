@@ -982,16 +982,42 @@ DUALQUAT_NOINLINE void skin_vertices(const Influences<I, T> inf, const SkinInput
     }
 }
 
+/// Whether every stream is tightly packed: k indices and k weights a vertex, 3-vectors of three
+/// T (absent ones as their default says).
+template <std::size_t K, class I, class T>
+[[nodiscard]] bool packed(const Influences<I, T>& inf, const SkinInput<T>& in,
+                          const SkinOutput<T>& out) noexcept {
+    constexpr std::size_t vec3 = 3 * sizeof(T);
+    return inf.index_stride == K * sizeof(I) && inf.weight_stride == K * sizeof(T) &&
+           in.positions.stride == vec3 && in.normals.stride == vec3 && in.tangents.stride == vec3 &&
+           out.positions.stride == vec3 && out.normals.stride == vec3 &&
+           out.tangents.stride == vec3;
+}
+
 /// Every vertex through skin_block(): with Blocks, a block of vertices at a time in lanes of R
 /// W-byte registers a value (the same formulas in SIMD lanes), the rest one vertex at a time.
 /// make is generic over the lane type; Pivot: it reads the pivot and the sum of the weights.
+/// Packed: packed() holds, and the strides are written here as the constants they equal, so
+/// that a block addresses its vertices by offsets from one pointer a stream (a lane's address
+/// a load each otherwise; measured: docs/skinning.md).
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
-template <std::size_t K, bool Blocks, bool Pivot, std::size_t W, std::size_t R, class T, class I,
-          class Make>
+template <std::size_t K, bool Blocks, bool Pivot, bool Packed, std::size_t W, std::size_t R,
+          class T, class I, class Make>
 DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<T> in,
                                     const SkinOutput<T> out, std::size_t bones, std::size_t n,
                                     const Make& make) {
+    if constexpr (Packed) {
+        constexpr std::size_t vec3 = 3 * sizeof(T);
+        const auto in3 = [](const Vec3Stream<T>& x) { return Vec3Stream<T>{x.data, vec3}; };
+        const auto out3 = [](const Vec3Out<T>& x) { return Vec3Out<T>{x.data, vec3}; };
+        skin_loop_body<K, Blocks, Pivot, false, W, R>(
+            Influences<I, T>{inf.indices, K * sizeof(I), inf.weights, K * sizeof(T), inf.k},
+            SkinInput<T>{in3(in.positions), in3(in.normals), in3(in.tangents)},
+            SkinOutput<T>{out3(out.positions), out3(out.normals), out3(out.tangents)}, bones, n,
+            make);
+        return;
+    }
     const Present has = present(in, out);
     std::size_t blocks_end = 0;  // the vertices before it run in blocks of lanes
 #if DUALQUAT_SKIN_LANES
@@ -1020,21 +1046,21 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
 /// the build is below AVX and the CPU has the target (limit_dispatch() allowing). Only these
 /// functions and what they inline contain AVX instructions. (64-byte registers in the AVX-512
 /// target were measured and not taken: docs/skinning.md.)
-template <std::size_t K, bool Pivot, class T, class I, class Make>
+template <std::size_t K, bool Pivot, bool Packed, class T, class I, class Make>
 DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<I, T> inf,
                                                                const SkinInput<T> in,
                                                                const SkinOutput<T> out,
                                                                std::size_t bones, std::size_t n,
                                                                const Make& make) {
-    skin_loop_body<K, true, Pivot, 32, 1>(inf, in, out, bones, n, make);
+    skin_loop_body<K, true, Pivot, Packed, 32, 1>(inf, in, out, bones, n, make);
 }
-template <std::size_t K, bool Pivot, class T, class I, class Make>
+template <std::size_t K, bool Pivot, bool Packed, class T, class I, class Make>
 DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void skin_loop_avx2(const Influences<I, T> inf,
                                                            const SkinInput<T> in,
                                                            const SkinOutput<T> out,
                                                            std::size_t bones, std::size_t n,
                                                            const Make& make) {
-    skin_loop_body<K, true, Pivot, 32, 1>(inf, in, out, bones, n, make);
+    skin_loop_body<K, true, Pivot, Packed, 32, 1>(inf, in, out, bones, n, make);
 }
 #endif
 
@@ -1043,28 +1069,45 @@ DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void skin_loop_avx2(const Influences<I, T
 /// SSE SseRegs 16-byte registers side by side: independent chains of the formula, interleaved in
 /// the code, where one would keep the CPU waiting (DQS takes two, three spill the 16 SSE
 /// registers; the two-phase DQS, with a 3x3 matrix more to hold, one: docs/skinning.md).
-template <std::size_t K, bool Blocks, bool Pivot, std::size_t SseRegs, class T, class I, class Make>
-void skin_loop(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
-               std::size_t bones, std::size_t n, const Make& make) {
+template <std::size_t K, bool Blocks, bool Pivot, bool Packed, std::size_t SseRegs, class T,
+          class I, class Make>
+void skin_loop_in(const Influences<I, T> inf, const SkinInput<T> in, const SkinOutput<T> out,
+                  std::size_t bones, std::size_t n, const Make& make) {
 #if DUALQUAT_SKIN_LANES
 #if DUALQUAT_DISPATCH
     if constexpr (Blocks && lanes::bytes < 32) {
         const Dispatch target = ::dualquat::detail::dispatch_target();
         if (target == Dispatch::avx512) {
-            skin_loop_avx512<K, Pivot>(inf, in, out, bones, n, make);
+            skin_loop_avx512<K, Pivot, Packed>(inf, in, out, bones, n, make);
             return;
         }
         if (target == Dispatch::avx2) {
-            skin_loop_avx2<K, Pivot>(inf, in, out, bones, n, make);
+            skin_loop_avx2<K, Pivot, Packed>(inf, in, out, bones, n, make);
             return;
         }
     }
 #endif
-    skin_loop_body<K, Blocks, Pivot, lanes::bytes, lanes::bytes == 16 ? SseRegs : 1>(
+    skin_loop_body<K, Blocks, Pivot, Packed, lanes::bytes, lanes::bytes == 16 ? SseRegs : 1>(
         inf, in, out, bones, n, make);
 #else
-    skin_loop_body<K, Blocks, Pivot, 0, 0>(inf, in, out, bones, n, make);
+    skin_loop_body<K, Blocks, Pivot, Packed, 0, 0>(inf, in, out, bones, n, make);
 #endif
+}
+/// skin_loop_in(), with the strides as constants where the streams are packed: blocks of four
+/// influences, glTF's layout (each other k so too would add as much compile time again: a TU
+/// with every skinning kernel 7.2 -> 8.6 s with k = 4 alone, 10.3-11.0 with all, g++ -O2).
+template <std::size_t K, bool Blocks, bool Pivot, std::size_t SseRegs, class T, class I, class Make>
+void skin_loop(const Influences<I, T>& inf, const SkinInput<T>& in, const SkinOutput<T>& out,
+               std::size_t bones, std::size_t n, const Make& make) {
+#if DUALQUAT_SKIN_LANES
+    if constexpr (Blocks && K == 4) {
+        if (packed<K>(inf, in, out)) {
+            skin_loop_in<K, Blocks, Pivot, true, SseRegs>(inf, in, out, bones, n, make);
+            return;
+        }
+    }
+#endif
+    skin_loop_in<K, Blocks, Pivot, false, SseRegs>(inf, in, out, bones, n, make);
 }
 
 template <std::size_t K, class T, class I>
