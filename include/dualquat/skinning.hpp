@@ -997,9 +997,9 @@ template <std::size_t K, class I, class T>
 /// Every vertex through skin_block(): with Blocks, a block of vertices at a time in lanes of R
 /// W-byte registers a value (the same formulas in SIMD lanes), the rest one vertex at a time.
 /// make is generic over the lane type; Pivot: it reads the pivot and the sum of the weights.
-/// Packed: packed() holds, and the strides are written here as the constants they equal, so
-/// that a block addresses its vertices by offsets from one pointer a stream (a lane's address
-/// a load each otherwise; measured: docs/skinning.md).
+/// Packed: packed() holds, and the loop runs on copies of the streams whose strides are the
+/// constants they equal, so that a block addresses its vertices by offsets from one pointer a
+/// stream (a lane's address a load each otherwise; measured: docs/skinning.md).
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
 template <std::size_t K, bool Blocks, bool Pivot, bool Packed, std::size_t W, std::size_t R,
