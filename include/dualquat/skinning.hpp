@@ -496,6 +496,23 @@ DUALQUAT_INLINE void rows(const simd::Pack<float, W, R>& c0, const simd::Pack<fl
 
 }  // namespace lanes
 
+namespace lanes {
+/// A two-register shuffle within each 16-byte quarter: element t of quarter q of the result is
+/// element P_t of quarter q of a (P_t < 4) or of b (P_t - 4); n floats a register.
+template <int P0, int P1, int P2, int P3>
+[[nodiscard]] constexpr int quad_index(std::size_t i, std::size_t n) noexcept {
+    const int q = static_cast<int>(i / 4 * 4);
+    const int p[4] = {P0, P1, P2, P3};
+    const int e = p[i % 4];
+    return e < 4 ? q + e : static_cast<int>(n) + q + e - 4;
+}
+template <int P0, int P1, int P2, int P3, class R, std::size_t... I>
+[[nodiscard]] DUALQUAT_INLINE R quad_shuffle(const R& a, const R& b,
+                                             std::index_sequence<I...> /*all*/) noexcept {
+    return __builtin_shufflevector(a, b, quad_index<P0, P1, P2, P3>(I, sizeof...(I))...);
+}
+}  // namespace lanes
+
 /// A block of 8 float vertices, one per lane of the pack.
 template <std::size_t W, std::size_t R>
 struct Lanes<lanes::simd::Pack<float, W, R>> {
@@ -523,6 +540,32 @@ struct Lanes<lanes::simd::Pack<float, W, R>> {
     }
     [[nodiscard]] static DUALQUAT_INLINE Vector3<A> load(const Vec3Stream<float>& s,
                                                          std::size_t i) noexcept {
+        if (s.stride == 3 * sizeof(float)) {
+            // Packed: each 4 vertices are the rows (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3),
+            // loaded whole and taken apart by 9 shuffles within quarters (store()'s inverse).
+            using Reg = lanes::simd::reg_t<float, W>;
+            constexpr auto all = std::make_index_sequence<W / sizeof(float)>{};
+            const float* p = element(s.data, s.stride, i);
+            Vector3<A> x{};
+            lanes::simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+                const auto row = [&](std::size_t m) DUALQUAT_LAMBDA_INLINE {
+                    return Reg(lanes::join<W / 16>([&](std::size_t q) DUALQUAT_LAMBDA_INLINE {
+                        return lanes::load4(p + 12 * (k * (W / 16) + q) + 4 * m);
+                    }));
+                };
+                const Reg r0 = row(0), r1 = row(1), r2 = row(2);
+                x.x.p[k] = lanes::quad_shuffle<0, 1, 4, 6>(
+                    lanes::quad_shuffle<0, 3, 6, 6>(r0, r1, all),
+                    lanes::quad_shuffle<2, 2, 5, 5>(r1, r2, all), all);
+                x.y.p[k] = lanes::quad_shuffle<0, 2, 4, 6>(
+                    lanes::quad_shuffle<1, 1, 4, 4>(r0, r1, all),
+                    lanes::quad_shuffle<3, 3, 6, 6>(r1, r2, all), all);
+                x.z.p[k] = lanes::quad_shuffle<0, 2, 4, 6>(
+                    lanes::quad_shuffle<2, 2, 5, 5>(r0, r1, all),
+                    lanes::quad_shuffle<0, 0, 7, 7>(r2, r2, all), all);
+            });
+            return x;
+        }
         // 16 bytes from each vertex but the block's last (the 4 after z are the next vertex's
         // or between vertices, inside the stream), when the stride leaves room for them.
         const bool wide = s.stride >= 3 * sizeof(float);
@@ -534,6 +577,35 @@ struct Lanes<lanes::simd::Pack<float, W, R>> {
     }
     static DUALQUAT_INLINE void store(const Vec3Out<float>& s, std::size_t i,
                                       const Vector3<A>& x) noexcept {
+        if (s.stride == 3 * sizeof(float)) {
+            // Packed: each 4 vertices are 48 bytes, the rows (x0 y0 z0 x1) (y1 z1 x2 y2)
+            // (z2 x3 y3 z3), made by 9 shuffles within quarters and stored one by one.
+            using Reg = lanes::simd::reg_t<float, W>;
+            constexpr auto all = std::make_index_sequence<W / sizeof(float)>{};
+            float* p = element(s.data, s.stride, i);
+            lanes::simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
+                const Reg& x0 = x.x.p[k];
+                const Reg& y0 = x.y.p[k];
+                const Reg& z0 = x.z.p[k];
+                const Reg a = lanes::quad_shuffle<0, 4, 1, 5>(x0, y0, all);  // x0 y0 x1 y1
+                const Reg b = lanes::quad_shuffle<2, 6, 3, 7>(x0, y0, all);  // x2 y2 x3 y3
+                const Reg rows[3] = {lanes::quad_shuffle<0, 1, 4, 6>(
+                                         a, lanes::quad_shuffle<0, 0, 6, 6>(z0, a, all), all),
+                                     lanes::quad_shuffle<0, 2, 4, 5>(
+                                         lanes::quad_shuffle<3, 3, 5, 5>(a, z0, all), b, all),
+                                     lanes::quad_shuffle<0, 2, 4, 6>(
+                                         lanes::quad_shuffle<2, 2, 6, 6>(z0, b, all),
+                                         lanes::quad_shuffle<3, 3, 7, 7>(b, z0, all), all)};
+                lanes::simd::each<W / 16>([&](auto q) DUALQUAT_LAMBDA_INLINE {
+                    for (std::size_t m = 0; m < 3; ++m) {
+                        const lanes::Reg4 r =
+                            lanes::quarter<q>(rows[m], std::make_index_sequence<4>{});
+                        std::memcpy(p + 12 * (k * (W / 16) + q) + 4 * m, &r, sizeof r);
+                    }
+                });
+            });
+            return;
+        }
         // 12 bytes a vertex: what lies after z (a glTF tangent's w, another stream) is kept.
         lanes::rows<W, R>(x.x, x.y, x.z, x.z,
                           [&](std::size_t l, const lanes::Reg4& r) DUALQUAT_LAMBDA_INLINE {
