@@ -67,6 +67,11 @@ struct Rig {
     }
 };
 
+template <class T>
+bool same_bits(const T* a, const T* b, std::size_t count) {
+    return std::memcmp(a, b, count * sizeof(T)) == 0;
+}
+
 }  // namespace
 
 TEST_SUITE("policy skinning") {
@@ -87,11 +92,11 @@ TEST_SUITE("policy skinning") {
         for (const bool lbs : {false, true}) {
             CAPTURE(lbs);
             const std::vector<T> got = rig.skin(bad, lbs), want = rig.skin(clamped, lbs);
-            CHECK(std::memcmp(got.data(), want.data(), got.size() * sizeof(T)) == 0);
+            CHECK(same_bits(got.data(), want.data(), got.size()));
             // The bad indices did change those vertices: the comparison can fail.
             const std::vector<T> valid = rig.skin(rig.idx, lbs);
             for (const std::size_t vertex : {std::size_t{1}, std::size_t{13}, std::size_t{36}}) {
-                CHECK(std::memcmp(&want[3 * vertex], &valid[3 * vertex], 3 * sizeof(T)) != 0);
+                CHECK_FALSE(same_bits(&want[3 * vertex], &valid[3 * vertex], 3));
             }
         }
     }

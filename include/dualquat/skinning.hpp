@@ -401,7 +401,7 @@ template <std::size_t K, std::size_t L, class I, class T>
             outside |= static_cast<Row>(chunk(idx, c) > last);
         }
     }
-    const Words w = __builtin_bit_cast(Words, outside);
+    const auto w = __builtin_bit_cast(Words, outside);
     return (w[0] | w[1]) == 0;
 }
 /// x, y, z of r to p (12 bytes: what follows z is kept).
@@ -532,6 +532,10 @@ struct Lanes<lanes::simd::Pack<float, W, R>> {
         } else if constexpr (std::is_same_v<P, DualQuaternion<float>>) {
             const auto r = at(0), d = at(4);  // (w, x, y, z) of the real and the dual part
             return DualQuaternion<A>{{r[0], r[1], r[2], r[3]}, {d[0], d[1], d[2], d[3]}};
+        } else if constexpr (std::is_same_v<P, Matrix3x4<float>>) {
+            const auto a = at(0), b = at(4), c = at(8);  // rows 0, 1, 2
+            return Matrix3x4<A>{a[0], a[1], a[2], a[3], b[0], b[1],
+                                b[2], b[3], c[0], c[1], c[2], c[3]};
         } else {
             static_assert(std::is_same_v<P, Matrix3x3<float>>);
             const auto a = at(0), b = at(4), c = at(5);  // elements 0..3, 4..7, 5..8
@@ -1305,8 +1309,8 @@ template <std::size_t K, class M, class T, class I>
 }
 #endif
 
-/// The block's LBS map: the blended matrix sum_j w_j M_j (float with SIMD: its columns in one
-/// register, lbs_columns()).
+/// The block's LBS map: the blended matrix sum_j w_j M_j (in lanes for a block; one vertex with
+/// SIMD: its columns in one register, lbs_columns()).
 template <class A, std::size_t K, std::size_t L, class M, class I>
 [[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette,
                                              const BlockInfluences<K, L, A, I>& v) noexcept {
@@ -1326,10 +1330,14 @@ template <class A, std::size_t K, std::size_t L, class M, class I>
 template <std::size_t K, class M, class T, class I>
 void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInput<T>& in,
                    const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    // One vertex at a time with the blended matrix's columns in registers (lbs_columns()).
-    skin_loop<K, false, false, 1>(inf, in, out, bones, n,
-                                  [palette](const auto& v)
-                                      DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
+    // Float 3x4 palettes: blocks of vertices in lanes, as DQS (0.85x the time of one vertex at a
+    // time, harness, g++ -O2, Zen 5). 4x4 palettes and double: one vertex at a time with the
+    // blended matrix's columns in registers (lbs_columns()): a 4x4's columns are those registers
+    // in memory, where lanes would transpose four rows a bone (Testwuson.X's frames, 4x4, took
+    // 1.34x the time in lanes at -O2).
+    skin_loop<K, std::is_same_v<T, float> && std::is_same_v<M, Matrix3x4<T>>, false, 1>(
+        inf, in, out, bones, n,
+        [palette](const auto& v) DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
