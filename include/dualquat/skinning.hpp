@@ -1335,9 +1335,10 @@ void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInpu
     // blended matrix's columns in registers (lbs_columns()): a 4x4's columns are those registers
     // in memory, where lanes would transpose four rows a bone (Testwuson.X's frames, 4x4, took
     // 1.34x the time in lanes at -O2).
-    skin_loop<K, std::is_same_v<T, float> && std::is_same_v<M, Matrix3x4<T>>, false, 1>(
-        inf, in, out, bones, n,
-        [palette](const auto& v) DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
+    constexpr bool blocks = std::is_same_v<T, float> && std::is_same_v<M, Matrix3x4<T>>;
+    skin_loop<K, blocks, false, 1>(inf, in, out, bones, n,
+                                   [palette](const auto& v)
+                                       DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
