@@ -232,7 +232,7 @@ struct BlockInfluences {
         }
     }
     A w[K];
-    A pivot_j;  ///< float blocks: the pivot's influence j in each lane (as a value)
+    A pivot_j;  ///< blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
     /// Float blocks select the pivot's bone among the influences' by pivot_j (BlockBones);
@@ -716,33 +716,24 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         }
     }
     if constexpr (Pivot) {
-        // The pivot's influence j in lanes, or its bone index per lane (selects_pivot).
+        // The pivot's influence j in lanes; where the bones are not selected by it
+        // (selects_pivot), its bone index per lane too.
         constexpr bool in_lanes = BlockInfluences<K, L, P, I>::selects_pivot;
-        using Bits = simd::reg_bits_t<T, W>;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
-        P pivot_j = simd::splat<P>(T(0));
-        Bits pivot[R]{};  // the influence, 0..K-1
+        P pivot_j = simd::splat<P>(T(0));  // the influence, 0..K-1, in lanes
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 1; j < K; ++j) {
             const P a = simd::abs(v.w[j]);
             const auto larger = a > pivot_w;
             pivot_w = simd::select(larger, a, pivot_w);
-            if constexpr (in_lanes) {
-                pivot_j = simd::select(larger, simd::splat<P>(T(j)), pivot_j);
-            } else {
-                simd::each<R>([&](auto k) DUALQUAT_LAMBDA_INLINE {
-                    pivot[k] =
-                        (larger.p[k] & static_cast<simd::bits_t<T>>(j)) | (pivot[k] & ~larger.p[k]);
-                });
-            }
+            pivot_j = simd::select(larger, simd::splat<P>(T(j)), pivot_j);
             total = total + v.w[j];
         }
-        if constexpr (in_lanes) {
-            v.pivot_j = pivot_j;
-        } else {
+        v.pivot_j = pivot_j;
+        if constexpr (!in_lanes) {
             DUALQUAT_SKIN_UNROLL
             for (std::size_t l = 0; l < L; ++l) {
-                v.pivot_bone[l] = v.bone(pivot[l / P::lanes_per_reg][l % P::lanes_per_reg], l);
+                v.pivot_bone[l] = v.bone(static_cast<std::size_t>(lanes::at(pivot_j, l)), l);
             }
         }
         v.pivot_w = pivot_w;
