@@ -313,6 +313,66 @@ TEST_SUITE("skinning") {
         }
     }
 
+    TEST_CASE_TEMPLATE(
+        "skin_dq and skin_dq_scaled: one effective bone (the other weights 0 or below rounding "
+        "against it, the pivot any influence) is that bone's map, identity and pure "
+        "translations too",
+        T, float, double) {
+        Rng rng{2411};
+        auto pal = make_palette<T>(rng, 12, 3.0);
+        const dq::DualQuaternion<T> identity = dq::DualQuaternion<T>::identity();
+        pal.push_back(identity);
+        pal.push_back(-identity);
+        for (const T c : {T(1e6), T(-3), T(0.5)}) {
+            pal.push_back(dq::from_translation(dq::Vector3<T>{c, T(0), -c}));
+            pal.push_back(-pal.back());
+        }
+        std::vector<db::Matrix3x3<T>> scales;
+        for (std::size_t b = 0; b < pal.size(); ++b) {
+            const T e = static_cast<T>(rng.uniform(-0.2, 0.2));
+            scales.push_back({T(1.21), e, T(0), e, T(0.9), T(0), T(0), T(0), T(1.1)});
+        }
+        for (std::size_t k : {2u, 4u, 8u}) {
+            CAPTURE(k);
+            Mesh<T> m = make_mesh<T>(rng, 301, k, pal.size());
+            // Every third vertex keeps its blend (blocks of lanes mix both kinds); the others put
+            // 0.75 on influence i % k and 0 or 0.75 2^-60 (which the sum rounds away) on the rest.
+            const auto single = [](std::size_t i) { return i % 3 != 2; };
+            for (std::size_t i = 0; i < m.n; ++i) {
+                if (!single(i)) continue;
+                for (std::size_t j = 0; j < k; ++j) {
+                    m.w[i * k + j] = j == i % k ? T(0.75) : i % 3 == 0 ? T(0) : T(0.75 * 0x1p-60);
+                }
+                if (i % 4 == 0) m.idx[i * k + i % k] = static_cast<std::uint32_t>(12 + i % 8);
+            }
+            Packed<T> p(m);
+            Out<T> out(m.n), scaled(m.n);
+            db::skin_dq(pal.data(), p.inf, input(m), out.streams(), pal.size(), m.n);
+            db::skin_dq_scaled(pal.data(), scales.data(), p.inf, input(m), scaled.streams(),
+                               pal.size(), m.n);
+            for (std::size_t i = 0; i < m.n; ++i) {
+                if (!single(i)) continue;
+                CAPTURE(i);
+                const std::uint32_t b = m.idx[i * k + i % k];
+                const dq::Vector3<T> x{m.pos[3 * i], m.pos[3 * i + 1], m.pos[3 * i + 2]};
+                const dq::Vector3<T> nv{m.nrm[3 * i], m.nrm[3 * i + 1], m.nrm[3 * i + 2]};
+                const dq::Vector3<T> g{out.pos[3 * i], out.pos[3 * i + 1], out.pos[3 * i + 2]};
+                const dq::Vector3<T> gn{out.nrm[3 * i], out.nrm[3 * i + 1], out.nrm[3 * i + 2]};
+                CHECK(same_vector(g, dq::transform_point(pal[b], x)));
+                CHECK(same_vector(gn, dq::transform_vector(pal[b], nv)));
+                // The two-phase kernel: Q_j (S_j x), S_j applied as it is (its column-major
+                // elements), no blend rounding.
+                const auto& s = scales[b];
+                const dq::Vector3<T> sx{s[0] * x.x + s[3] * x.y + s[6] * x.z,
+                                        s[1] * x.x + s[4] * x.y + s[7] * x.z,
+                                        s[2] * x.x + s[5] * x.y + s[8] * x.z};
+                const dq::Vector3<T> gs{scaled.pos[3 * i], scaled.pos[3 * i + 1],
+                                        scaled.pos[3 * i + 2]};
+                CHECK(same_vector(gs, dq::transform_point(pal[b], sx)));
+            }
+        }
+    }
+
     TEST_CASE_TEMPLATE("skin_dq: negating any bone changes no output bit", T, float, double) {
         Rng rng{2403};
         auto pal = make_palette<T>(rng, 16, 2.5);

@@ -231,7 +231,7 @@ struct BlockInfluences {
             return static_cast<std::uint32_t>(element(indices, index_stride, l)[j]);
         }
     }
-    A w[K];
+    A w[K];     ///< blocks: 1 for the pivot, 0 for the others where one_bone()
     A pivot_j;  ///< blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
@@ -241,6 +241,14 @@ struct BlockInfluences {
     static constexpr bool selects_pivot =
         !std::is_floating_point_v<A> && std::is_same_v<::dualquat::detail::simd::value_t<A>, float>;
 };
+
+/// Where a vertex has one effective bone: the pivot's weight is the whole sum (every other weight
+/// 0, or below rounding against it). A mask in lanes, a bool for one vertex.
+template <class A>
+[[nodiscard]] DUALQUAT_INLINE auto one_bone(const A& total, const A& pivot_w) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return simd::mask_and(total <= pivot_w, total >= pivot_w);
+}
 
 /// The index clamped into the palette (bones - 1 for one beyond it: with checks off a bad index
 /// reads a wrong bone, never outside the palette).
@@ -738,6 +746,24 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         }
         v.pivot_w = pivot_w;
         v.total = total;
+        // Lanes of one effective bone blend their pivot alone: weight 1 for it, 0 for the
+        // others, so that the blend is the bone (1 z_p + 0 z_j: z_p exactly, but that an exact
+        // zero of z_p may come out as the other zero) and the pivot needs no fetch of its own,
+        // dq_pose() and block_scaled() no select of it (bench character_dqs, Testwuson.X, whose
+        // vertices mostly have one bone: 0.89x the time of a fetch and selects of the pivot).
+        // Skipped where no lane has one bone (the generated mesh of skin_dqs): done in every
+        // block, skin_dqs float took 1.03x the time (Zen 5, -O3 -march=native).
+        const auto single = one_bone(total, pivot_w);
+        if (simd::any(single)) {
+            const P one = simd::splat<P>(T(1)), zero = simd::splat<P>(T(0));
+            DUALQUAT_SKIN_UNROLL
+            for (std::size_t j = 0; j < K; ++j) {
+                const P jj = simd::splat<P>(T(j));
+                const P only =
+                    simd::select(simd::mask_and(pivot_j <= jj, pivot_j >= jj), one, zero);
+                v.w[j] = simd::select(single, only, v.w[j]);
+            }
+        }
     }
 }
 #endif
@@ -750,12 +776,6 @@ template <class A>
     namespace simd = ::dualquat::detail::simd;
     return simd::value_t<A>(1) / simd::sqrt(x);  // both correctly rounded
 }
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE A select_equal(const A& a, const A& b, const A& if_equal,
-                                             const A& otherwise) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    return simd::select(simd::mask_and(a <= b, a >= b), if_equal, otherwise);
-}
 /// x / |x|, and 0 for x = 0.
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE Vector3<A> unit_or_zero(const Vector3<A>& x) noexcept {
@@ -766,6 +786,30 @@ template <class A>
     const A inv = reciprocal_sqrt(simd::select(positive, len2, simd::splat<A>(T(1))));
     const A s = simd::select(positive, inv, simd::splat<A>(T(1)));
     return s * x;
+}
+
+/// select(m, a, b) of every component of a quaternion, a pose or a 3x3 matrix in lanes.
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE Quaternion<A> select_parts(const M& m, const Quaternion<A>& a,
+                                                         const Quaternion<A>& b) noexcept {
+    namespace simd = ::dualquat::detail::simd;
+    return {simd::select(m, a.w, b.w), simd::select(m, a.x, b.x), simd::select(m, a.y, b.y),
+            simd::select(m, a.z, b.z)};
+}
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> select_parts(const M& m, const DualQuaternion<A>& a,
+                                                             const DualQuaternion<A>& b) noexcept {
+    return {select_parts(m, a.real, b.real), select_parts(m, a.dual, b.dual)};
+}
+template <class M, class A>
+[[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> select_parts(const M& m, const Matrix3x3<A>& a,
+                                                        const Matrix3x3<A>& b) noexcept {
+    Matrix3x3<A> r{};
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t e = 0; e < 9; ++e) {
+        r[e] = ::dualquat::detail::simd::select(m, a[e], b[e]);
+    }
+    return r;
 }
 
 /// A vertex's DQS map (docs/math.md §9): the unnormalized pose b and k = 2 / |b_r|^2, so that
@@ -795,8 +839,8 @@ struct DqMap {
 /// (every other weight 0, or below rounding against it) the blend is that bone, and the bone
 /// itself is the map's: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
 /// renormalization would change only the bone's own rounding). zr: the pivot's real part;
-/// pivot(): the whole pivot, which a block of lanes fetches only where one of its vertices has
-/// one effective bone.
+/// pivot(): the whole pivot, which only one vertex reads (a block's weights select it,
+/// load_influences()).
 template <std::size_t K, class A, class PoseOf, class PivotOf>
 [[nodiscard]] DUALQUAT_INLINE DqMap<A> dq_pose(const PoseOf& bone, const A (&w)[K],
                                                const Quaternion<A>& zr, const PivotOf& pivot,
@@ -812,23 +856,15 @@ template <std::size_t K, class A, class PoseOf, class PivotOf>
         accumulate(b, A(hemisphere_sign(z.real, zr) * w[j]), z);
     }
     const A two = simd::splat<A>(T(2));
-    const A k = two / (b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y +
-                       b.real.z * b.real.z);
-    if constexpr (!std::is_floating_point_v<A>) {
-        // A block (one vertex: the selects below, without a branch on data).
-        if (!simd::any(simd::mask_and(total <= pivot_w, total >= pivot_w))) {
-            return {b, k};
-        }
+    A k = two /
+          (b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y + b.real.z * b.real.z);
+    const auto single = one_bone(total, pivot_w);
+    if constexpr (std::is_floating_point_v<A>) {
+        b = select_parts(single, pivot(), b);  // one vertex: by selects, no branch on data
     }
-    const DualQuaternion<A>& zp = pivot();
-    const auto pick = [&](const A& one_bone, const A& blended) DUALQUAT_LAMBDA_INLINE {
-        return select_equal(total, pivot_w, one_bone, blended);
-    };
-    return {{{pick(zp.real.w, b.real.w), pick(zp.real.x, b.real.x), pick(zp.real.y, b.real.y),
-              pick(zp.real.z, b.real.z)},
-             {pick(zp.dual.w, b.dual.w), pick(zp.dual.x, b.dual.x), pick(zp.dual.y, b.dual.y),
-              pick(zp.dual.z, b.dual.z)}},
-            pick(two, k)};
+    // A block: b is the pivot already, its weight 1 and the others' 0 (load_influences()).
+    k = simd::select(single, two, k);
+    return {b, k};
 }
 
 /// The weighted sum sum_j w_j M_j of K matrices (LBS's blended 3x4, the two-phase method's
@@ -913,30 +949,6 @@ struct ScaledMap {
     }
 };
 
-/// select(m, a, b) of every component of a quaternion, a pose or a 3x3 matrix in lanes.
-template <class M, class A>
-[[nodiscard]] DUALQUAT_INLINE Quaternion<A> select_parts(const M& m, const Quaternion<A>& a,
-                                                         const Quaternion<A>& b) noexcept {
-    namespace simd = ::dualquat::detail::simd;
-    return {simd::select(m, a.w, b.w), simd::select(m, a.x, b.x), simd::select(m, a.y, b.y),
-            simd::select(m, a.z, b.z)};
-}
-template <class M, class A>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> select_parts(const M& m, const DualQuaternion<A>& a,
-                                                             const DualQuaternion<A>& b) noexcept {
-    return {select_parts(m, a.real, b.real), select_parts(m, a.dual, b.dual)};
-}
-template <class M, class A>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> select_parts(const M& m, const Matrix3x3<A>& a,
-                                                        const Matrix3x3<A>& b) noexcept {
-    Matrix3x3<A> r{};
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 9; ++e) {
-        r[e] = ::dualquat::detail::simd::select(m, a[e], b[e]);
-    }
-    return r;
-}
-
 /// What each kernel reads of its palette for a block: a bone(j) of every lane's influence j and
 /// the pivot's, fetched in lanes.
 template <class A, std::size_t K, std::size_t L, class P, class I>
@@ -946,6 +958,8 @@ struct BlockBones {
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
         return at(bone_index(j));
     }
+    /// The pivot's bone (one vertex: blocks give one-bone lanes their pivot by the weights,
+    /// load_influences()).
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
         if constexpr (picks_pivot) {
             return picked_pivot<P>();
@@ -981,7 +995,6 @@ private:
         }
         return r;
     }
-
     /// Lane l's bone index of influence j, of the pivot.
     [[nodiscard]] DUALQUAT_INLINE auto bone_index(std::size_t j) const noexcept {
         return [this, j](std::size_t l) DUALQUAT_LAMBDA_INLINE { return v.bone(j, l); };
@@ -1197,10 +1210,14 @@ template <class A, std::size_t K, std::size_t L, class T, class I>
     Matrix3x3<A> s = matrix_sum<K>(
         [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, v.w);
     const A inv = T(1) / v.total;
-    const Matrix3x3<A>& sp = s_of.pivot();
+    const auto single = one_bone(v.total, v.pivot_w);
+    if constexpr (std::is_floating_point_v<A>) {
+        s = select_parts(single, s_of.pivot(), s);  // one vertex: by selects
+    }
+    // A block: s is the pivot's S_j already, by the weights (load_influences()).
     DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 9; ++e) {
-        s[e] = select_equal(v.total, v.pivot_w, sp[e], inv * s[e]);
+        s[e] = ::dualquat::detail::simd::select(single, s[e], inv * s[e]);
     }
     return {s, block_pose(rigid, v)};
 }
@@ -1347,7 +1364,8 @@ inline namespace DUALQUAT_ABI {
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
-/// rounding). Meshes run 8 float or 4 double vertices at a time in SIMD lanes, the same
+/// rounding; in a block of lanes, which adds the other bones with weight 0, an output that is
+/// an exact zero may have the other sign). Meshes run 8 float or 4 double vertices at a time in SIMD lanes, the same
 /// formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
