@@ -749,10 +749,11 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         // Lanes of one effective bone blend their pivot alone: weight 1 for it, 0 for the
         // others, so that the blend is the bone (1 z_p + 0 z_j: z_p exactly, but that an exact
         // zero of z_p may come out as the other zero) and the pivot needs no fetch of its own,
-        // dq_pose() and block_scaled() no select of it (bench character_dqs, Testwuson.X, whose
-        // vertices mostly have one bone: 0.89x the time of a fetch and selects of the pivot).
-        // Skipped where no lane has one bone (the generated mesh of skin_dqs): done in every
-        // block, skin_dqs float took 1.03x the time (Zen 5, -O3 -march=native).
+        // dq_pose() and block_scaled() no select of it (bench character_dqs: Testwuson.X, 1624
+        // of its 3205 vertices on one bone, 297 of 400 blocks with such a lane, 0.93x the time
+        // of a fetch and selects of the pivot at -O2 and native). Skipped where no lane has one
+        // bone (the generated mesh of skin_dqs): done in every block, without the branch,
+        // skin_dqs float took about 1.09x the time (Zen 5, -O3 -march=native).
         const auto single = one_bone(total, pivot_w);
         if (simd::any(single)) {
             const P one = simd::splat<P>(T(1)), zero = simd::splat<P>(T(0));
