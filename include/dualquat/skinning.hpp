@@ -996,6 +996,7 @@ private:
         }
         return r;
     }
+
     /// Lane l's bone index of influence j, of the pivot.
     [[nodiscard]] DUALQUAT_INLINE auto bone_index(std::size_t j) const noexcept {
         return [this, j](std::size_t l) DUALQUAT_LAMBDA_INLINE { return v.bone(j, l); };
@@ -1366,8 +1367,8 @@ inline namespace DUALQUAT_ABI {
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
 /// rounding; in a block of lanes, which adds the other bones with weight 0, an output that is
-/// an exact zero may have the other sign). Meshes run 8 float or 4 double vertices at a time in SIMD lanes, the same
-/// formula.
+/// an exact zero may have the other sign). Meshes run 8 float or 4 double vertices at a time in
+/// SIMD lanes, the same formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
