@@ -235,6 +235,12 @@ struct BlockInfluences {
     A pivot_j;  ///< blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
+    /// Blocks: the lanes whose pivot is influence j.
+    [[nodiscard]] DUALQUAT_INLINE auto pivot_is(std::size_t j) const noexcept {
+        namespace simd = ::dualquat::detail::simd;
+        const A jj = simd::splat<A>(simd::value_t<A>(j));
+        return simd::mask_and(pivot_j <= jj, pivot_j >= jj);
+    }
     /// Float blocks select the pivot's bone among the influences' by pivot_j (BlockBones);
     /// one vertex and double blocks, whose bones are gathered element by element, read
     /// pivot_bone.
@@ -759,10 +765,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             const P one = simd::splat<P>(T(1)), zero = simd::splat<P>(T(0));
             DUALQUAT_SKIN_UNROLL
             for (std::size_t j = 0; j < K; ++j) {
-                const P jj = simd::splat<P>(T(j));
-                const P only =
-                    simd::select(simd::mask_and(pivot_j <= jj, pivot_j >= jj), one, zero);
-                v.w[j] = simd::select(single, only, v.w[j]);
+                v.w[j] = simd::select(single, simd::select(v.pivot_is(j), one, zero), v.w[j]);
             }
         }
     }
@@ -985,14 +988,10 @@ private:
     static constexpr bool picks_pivot = BlockInfluences<K, L, A, I>::selects_pivot;
     template <class Part>
     [[nodiscard]] DUALQUAT_INLINE auto picked_pivot() const noexcept {
-        namespace simd = ::dualquat::detail::simd;
-        using T = simd::value_t<A>;
         auto r = at<Part>(bone_index(0));
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 1; j < K; ++j) {
-            const A jj = simd::splat<A>(T(j));
-            r = select_parts(simd::mask_and(v.pivot_j <= jj, v.pivot_j >= jj),
-                             at<Part>(bone_index(j)), r);
+            r = select_parts(v.pivot_is(j), at<Part>(bone_index(j)), r);
         }
         return r;
     }
