@@ -218,10 +218,12 @@ void skin_call(const P* palette, const Influences<I, T>& influences, const SkinI
 /// to vertex i + l.
 template <std::size_t K, std::size_t L, class A, class I>
 struct BlockInfluences {
-    std::uint32_t clamped[K];     ///< one vertex: its bone indices, clamped
-    const I* indices;             ///< blocks: the first vertex's, each < bones (in_palette())
-    std::size_t index_stride;     ///< blocks
-    std::uint32_t pivot_bone[L];  ///< one vertex and double blocks
+    std::uint32_t clamped[K];  ///< one vertex: its bone indices, clamped
+    const I* indices;          ///< blocks: the first vertex's, each < bones (in_palette())
+    std::size_t index_stride;  ///< blocks
+    const ::dualquat::detail::simd::value_t<A>* weights;  ///< blocks: the first vertex's
+    std::size_t weight_stride;                            ///< blocks
+    std::uint32_t pivot_bone[L];                          ///< one vertex and double blocks
     /// The bone index of lane l's influence j (a block's read from the mesh where it is used:
     /// copied into the block, they would be stored and loaded again).
     [[nodiscard]] DUALQUAT_INLINE std::uint32_t bone(std::size_t j, std::size_t l) const noexcept {
@@ -352,6 +354,12 @@ using Reg4 = simd::reg_t<float, 16>;
 inline constexpr std::size_t bytes = 32;  // the compile-time target's
 #else
 inline constexpr std::size_t bytes = 16;
+#endif
+/// Whether the compile-time target has AVX-512 (64-byte registers, masked loads).
+#if defined(__AVX512F__)
+inline constexpr bool avx512 = true;
+#else
+inline constexpr bool avx512 = false;
 #endif
 /// Lane e of a pack.
 template <class P>
@@ -715,6 +723,8 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     static_cast<void>(bones);
     v.indices = element(inf.indices, inf.index_stride, i);
     v.index_stride = inf.index_stride;
+    v.weights = element(inf.weights, inf.weight_stride, i);
+    v.weight_stride = inf.weight_stride;
     if constexpr (std::is_same_v<T, float> && K % 4 == 0) {
         DUALQUAT_SKIN_UNROLL
         for (std::size_t j = 0; j < K; j += 4) {
@@ -1034,9 +1044,10 @@ template <class A, std::size_t K, std::size_t L, class T, class I>
 }
 
 /// One block of Lanes<A>::count vertices from vertex i: the influences (with the pivot where
-/// Pivot), the map make(v) returns, the streams through it. An output that aliases its input is
-/// read before it is written.
-template <std::size_t K, bool Pivot, class A, class T, class I, class Make>
+/// Pivot), the map make(v, avx512) returns, the streams through it. An output that aliases its
+/// input is read before it is written. Avx512: the block's code runs with AVX-512 (the build's
+/// or the dispatch target's), which one kernel's blocks use (blended_rows_in_lanes()).
+template <std::size_t K, bool Pivot, class A, bool Avx512 = false, class T, class I, class Make>
 DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>& in,
                                 const SkinOutput<T>& out, std::size_t bones, std::size_t i,
                                 Present has, const Make& make) {
@@ -1045,7 +1056,7 @@ DUALQUAT_INLINE void skin_block(const Influences<I, T>& inf, const SkinInput<T>&
     // would first be zeroed by stores that the compiler does not remove.
     BlockInfluences<K, L::count, A, I> v;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     load_influences<Pivot>(inf, i, bones, v);
-    const auto map = make(v);
+    const auto map = make(v, std::bool_constant<Avx512>{});
     L::store(out.positions, i, map.point(L::load(in.positions, i)));
     if (has.normals) {
         L::store(out.normals, i, map.normal(L::load(in.normals, i)));
@@ -1088,7 +1099,7 @@ template <std::size_t K, class I, class T>
 // The loops take the streams by value: a stream read through a reference would be reloaded
 // after every store of an output (which may alias it, as far as the compiler knows).
 template <std::size_t K, bool Blocks, bool Pivot, bool Packed, std::size_t W, std::size_t R,
-          class T, class I, class Make>
+          bool Avx512, class T, class I, class Make>
 DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<T> in,
                                     const SkinOutput<T> out, std::size_t bones, std::size_t n,
                                     const Make& make) {
@@ -1096,7 +1107,7 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
         constexpr std::size_t vec3 = 3 * sizeof(T);
         const auto in3 = [](const Vec3Stream<T>& x) { return Vec3Stream<T>{x.data, vec3}; };
         const auto out3 = [](const Vec3Out<T>& x) { return Vec3Out<T>{x.data, vec3}; };
-        skin_loop_body<K, Blocks, Pivot, false, W, R>(
+        skin_loop_body<K, Blocks, Pivot, false, W, R, Avx512>(
             Influences<I, T>{inf.indices, K * sizeof(I), inf.weights, K * sizeof(T), inf.k},
             SkinInput<T>{in3(in.positions), in3(in.normals), in3(in.tangents)},
             SkinOutput<T>{out3(out.positions), out3(out.normals), out3(out.tangents)}, bones, n,
@@ -1112,7 +1123,7 @@ DUALQUAT_INLINE void skin_loop_body(const Influences<I, T> inf, const SkinInput<
         blocks_end = n - n % lanes;
         for (std::size_t i = 0; i < blocks_end; i += lanes) {
             if (lanes::in_palette<K, lanes>(inf, i, bones)) {
-                skin_block<K, Pivot, P>(inf, in, out, bones, i, has, make);
+                skin_block<K, Pivot, P, Avx512>(inf, in, out, bones, i, has, make);
             } else {
                 skin_vertices<K, Pivot>(inf, in, out, bones, i, i + lanes, has, make);
             }
@@ -1137,7 +1148,7 @@ DUALQUAT_TARGET_AVX512 DUALQUAT_NOINLINE void skin_loop_avx512(const Influences<
                                                                const SkinOutput<T> out,
                                                                std::size_t bones, std::size_t n,
                                                                const Make& make) {
-    skin_loop_body<K, true, Pivot, Packed, 32, 1>(inf, in, out, bones, n, make);
+    skin_loop_body<K, true, Pivot, Packed, 32, 1, true>(inf, in, out, bones, n, make);
 }
 template <std::size_t K, bool Pivot, bool Packed, class T, class I, class Make>
 DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void skin_loop_avx2(const Influences<I, T> inf,
@@ -1145,7 +1156,7 @@ DUALQUAT_TARGET_AVX2 DUALQUAT_NOINLINE void skin_loop_avx2(const Influences<I, T
                                                            const SkinOutput<T> out,
                                                            std::size_t bones, std::size_t n,
                                                            const Make& make) {
-    skin_loop_body<K, true, Pivot, Packed, 32, 1>(inf, in, out, bones, n, make);
+    skin_loop_body<K, true, Pivot, Packed, 32, 1, false>(inf, in, out, bones, n, make);
 }
 #endif
 
@@ -1172,10 +1183,10 @@ void skin_loop_in(const Influences<I, T> inf, const SkinInput<T> in, const SkinO
         }
     }
 #endif
-    skin_loop_body<K, Blocks, Pivot, Packed, lanes::bytes, lanes::bytes == 16 ? SseRegs : 1>(
-        inf, in, out, bones, n, make);
+    skin_loop_body<K, Blocks, Pivot, Packed, lanes::bytes, lanes::bytes == 16 ? SseRegs : 1,
+                   lanes::avx512>(inf, in, out, bones, n, make);
 #else
-    skin_loop_body<K, Blocks, Pivot, Packed, 0, 0>(inf, in, out, bones, n, make);
+    skin_loop_body<K, Blocks, Pivot, Packed, 0, 0, false>(inf, in, out, bones, n, make);
 #endif
 }
 /// skin_loop_in(), with the strides as constants where the streams are packed: blocks of four
@@ -1200,7 +1211,7 @@ void skin_dq_loop(const DualQuaternion<T>* palette, const Influences<I, T>& inf,
                   const SkinInput<T>& in, const SkinOutput<T>& out, std::size_t bones,
                   std::size_t n) {
     skin_loop<K, true, true, 2>(inf, in, out, bones, n,
-                                [palette](const auto& v)
+                                [palette](const auto& v, auto /*avx512*/)
                                     DUALQUAT_LAMBDA_INLINE { return block_pose(palette, v); });
 }
 
@@ -1231,10 +1242,10 @@ template <std::size_t K, class T, class I>
 void skin_dq_scaled_loop(const DualQuaternion<T>* rigid, const Matrix3x3<T>* scale_shear,
                          const Influences<I, T>& inf, const SkinInput<T>& in,
                          const SkinOutput<T>& out, std::size_t bones, std::size_t n) {
-    skin_loop<K, true, true, 1>(inf, in, out, bones, n,
-                                [rigid, scale_shear](const auto& v) DUALQUAT_LAMBDA_INLINE {
-                                    return block_scaled(rigid, scale_shear, v);
-                                });
+    skin_loop<K, true, true, 1>(
+        inf, in, out, bones, n,
+        [rigid, scale_shear](const auto& v, auto /*avx512*/)
+            DUALQUAT_LAMBDA_INLINE { return block_scaled(rigid, scale_shear, v); });
 }
 
 #if DUALQUAT_SKIN_LANES
@@ -1274,19 +1285,30 @@ struct ColumnsMap {
         return apply(t, false);
     }
 };
+/// sum_j weight(j) load(j) in influence order, register by register: a row or a column of one
+/// vertex's blended matrix (blended_row()), a whole 3x4 (lanes of one register, the AVX-512
+/// blocks). The operations of matrix_sum() element by element: the same bits.
+template <std::size_t K, class LoadOf, class WeightOf>
+[[nodiscard]] DUALQUAT_INLINE auto weighted_sum(const LoadOf& load,
+                                                const WeightOf& weight) noexcept {
+    auto r = weight(0) * load(0);
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t j = 1; j < K; ++j) {
+        r = r + weight(j) * load(j);
+    }
+    return r;
+}
 /// sum_j w_j R_j of the four T at offset o of each influence's bone: a column (4x4) or a row
 /// (3x4) of the blended matrix, in influence order.
 template <std::size_t K, class M, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE lanes::Row<T> blended_row(const M* palette,
                                                         const BlockInfluences<K, 1, T, I>& v,
                                                         std::size_t o) noexcept {
-    using R = lanes::Row<T>;
-    R r = v.w[0] * lanes::simd::load<R>(palette[v.clamped[0]].data() + o);
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t j = 1; j < K; ++j) {
-        r = r + v.w[j] * lanes::simd::load<R>(palette[v.clamped[j]].data() + o);
-    }
-    return r;
+    return weighted_sum<K>(
+        [&](std::size_t j) DUALQUAT_LAMBDA_INLINE {
+            return lanes::simd::load<lanes::Row<T>>(palette[v.clamped[j]].data() + o);
+        },
+        [&](std::size_t j) DUALQUAT_LAMBDA_INLINE { return v.w[j]; });
 }
 template <std::size_t K, class M, class T, class I>
 [[nodiscard]] DUALQUAT_INLINE ColumnsMap<T> lbs_columns(
@@ -1320,16 +1342,53 @@ template <std::size_t K, class M, class T, class I>
         return m;
     }
 }
+#if DUALQUAT_DISPATCH || defined(__AVX512F__)
+/// A float block's blended 3x4 matrices in lanes, with AVX-512: each lane's whole 3x4 in one
+/// 64-byte register (a masked load: 12 floats), blended with the weights broadcast from the mesh,
+/// then transposed once into lanes, where the bones' rows transposed into lanes one by one took
+/// 36 shuffles a bone (357 instructions a block of 8 vertices instead of 519, -O3
+/// -march=native: docs/skinning.md). Element by element the operations of matrix_sum(), in its
+/// order: the same bits.
+template <std::size_t K, std::size_t L, std::size_t W, std::size_t R, class I>
+[[nodiscard]] DUALQUAT_INLINE Matrix3x4<lanes::simd::Pack<float, W, R>> blended_rows_in_lanes(
+    const Matrix3x4<float>* palette,
+    const BlockInfluences<K, L, lanes::simd::Pack<float, W, R>, I>& v) noexcept {
+    using A = lanes::simd::Pack<float, W, R>;
+    using Z = lanes::simd::reg_t<float, 64>;
+    Z m[L];
+    DUALQUAT_SKIN_UNROLL
+    for (std::size_t l = 0; l < L; ++l) {
+        const float* w = element(v.weights, v.weight_stride, l);
+        m[l] = weighted_sum<K>(
+            [&](std::size_t j) DUALQUAT_LAMBDA_INLINE {
+                return __builtin_ia32_loadups512_mask(palette[v.bone(j, l)].data(), Z{}, 0x0fff);
+            },
+            [&](std::size_t j) DUALQUAT_LAMBDA_INLINE { return w[j]; });
+    }
+    const auto row = [&](auto r) DUALQUAT_LAMBDA_INLINE {  // lane l: row r of m[l]
+        return lanes::columns<W, R>([&](std::size_t l) DUALQUAT_LAMBDA_INLINE {
+            return lanes::quarter<decltype(r)::value>(m[l], std::make_index_sequence<4>{});
+        });
+    };
+    const std::array<A, 4> a = row(std::integral_constant<std::size_t, 0>{}),
+                           b = row(std::integral_constant<std::size_t, 1>{}),
+                           c = row(std::integral_constant<std::size_t, 2>{});
+    return {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]};
+}
+#endif
 #endif
 
-/// The block's LBS map: the blended matrix sum_j w_j M_j (in lanes for a block; one vertex with
-/// SIMD: its columns in one register, lbs_columns()).
-template <class A, std::size_t K, std::size_t L, class M, class I>
+/// The block's LBS map: the blended matrix sum_j w_j M_j (in lanes for a block: with AVX-512
+/// each lane's blended first, blended_rows_in_lanes(); one vertex with SIMD: its columns in one
+/// register, lbs_columns()).
+template <bool Avx512 = false, class A, std::size_t K, std::size_t L, class M, class I>
 [[nodiscard]] DUALQUAT_INLINE auto block_lbs(const M* palette,
                                              const BlockInfluences<K, L, A, I>& v) noexcept {
 #if DUALQUAT_SKIN_LANES
     if constexpr (std::is_floating_point_v<A>) {
         return lbs_columns(palette, v);
+    } else if constexpr (Avx512) {
+        return LbsMap<A>{blended_rows_in_lanes(palette, v)};
     } else
 #endif
     {
@@ -1350,8 +1409,9 @@ void skin_lbs_loop(const M* palette, const Influences<I, T>& inf, const SkinInpu
     // 1.34x the time in lanes at -O2).
     constexpr bool blocks = std::is_same_v<T, float> && std::is_same_v<M, Matrix3x4<T>>;
     skin_loop<K, blocks, false, 1>(inf, in, out, bones, n,
-                                   [palette](const auto& v)
-                                       DUALQUAT_LAMBDA_INLINE { return block_lbs(palette, v); });
+                                   [palette](const auto& v, auto avx512) DUALQUAT_LAMBDA_INLINE {
+                                       return block_lbs<decltype(avx512)::value>(palette, v);
+                                   });
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail
