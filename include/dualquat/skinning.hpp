@@ -253,7 +253,10 @@ struct BlockInfluences {
 };
 
 /// Where a vertex has one effective bone: the pivot's weight is the whole sum (every other weight
-/// 0, or below rounding against it). A mask in lanes, a bool for one vertex.
+/// 0, or below rounding against it). A mask in lanes, a bool for one vertex. load_influences()
+/// gives such a vertex weight 1 for its pivot and 0 for the other influences, so that its blend
+/// is the bone itself (1 z_p + 0 z_j: z_p exactly, but that an exact zero of z_p may come out as
+/// the other zero), with no fetch or select of the whole pivot.
 template <class A>
 [[nodiscard]] DUALQUAT_INLINE auto one_bone(const A& total, const A& pivot_w) noexcept {
     namespace simd = ::dualquat::detail::simd;
@@ -275,7 +278,8 @@ template <class I>
 /// One vertex (L = 1). With Pivot, the pivot by integer masks, without a branch: the weights'
 /// order is data, and a mispredicted branch a vertex costs more than the rest of this
 /// bookkeeping (GCC turns a float comparison here into one). For weights >= 0 (the
-/// precondition) the order of their bits with the sign cleared is their order, -0 = +0.
+/// precondition) the order of their bits with the sign cleared is their order, -0 = +0. One
+/// effective bone: its weights as one_bone() says, as in a block.
 template <bool Pivot, std::size_t K, class I, class T>
 DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i, std::size_t bones,
                                      BlockInfluences<K, 1, T, I>& v) {
@@ -283,7 +287,7 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
     const T* w = element(inf.weights, inf.weight_stride, i);
     using Bits = ::dualquat::detail::simd::bits_t<T>;
     constexpr Bits magnitude = ~(Bits{1} << (8 * sizeof(T) - 1));
-    std::uint32_t pivot = 0;
+    std::uint32_t pivot = 0, pivot_j = 0;  // the pivot's bone and its influence
     Bits pivot_bits = 0;
     T total{};
     DUALQUAT_SKIN_UNROLL
@@ -296,6 +300,8 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
             const Bits wb = __builtin_bit_cast(Bits, wj) & magnitude;
             const Bits larger = Bits{0} - static_cast<Bits>(j == 0 || wb > pivot_bits);
             pivot ^= (pivot ^ b) & static_cast<std::uint32_t>(larger);
+            pivot_j ^=
+                (pivot_j ^ static_cast<std::uint32_t>(j)) & static_cast<std::uint32_t>(larger);
             pivot_bits ^= (pivot_bits ^ wb) & larger;
             total = j == 0 ? wj : total + wj;
         }
@@ -304,6 +310,11 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         v.pivot_bone[0] = pivot;
         v.pivot_w = __builtin_bit_cast(T, pivot_bits);
         v.total = total;
+        const bool single = one_bone(total, v.pivot_w);
+        DUALQUAT_SKIN_UNROLL
+        for (std::size_t j = 0; j < K; ++j) {
+            v.w[j] = single ? (j == pivot_j ? T(1) : T(0)) : v.w[j];
+        }
     }
 }
 
@@ -767,10 +778,8 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         }
         v.pivot_w = pivot_w;
         v.total = total;
-        // Lanes of one effective bone blend their pivot alone: weight 1 for it, 0 for the
-        // others, so that the blend is the bone (1 z_p + 0 z_j: z_p exactly, but that an exact
-        // zero of z_p may come out as the other zero) and the pivot needs no fetch of its own,
-        // dq_pose() and block_scaled() no select of it (bench character_dqs: Testwuson.X, 1624
+        // Lanes of one effective bone blend their pivot alone (one_bone()): no fetch of the
+        // pivot of its own, dq_pose() and block_scaled() no select of it (bench character_dqs: Testwuson.X, 1624
         // of its 3205 vertices on one bone, 297 of 400 blocks with such a lane, 0.93x the time
         // of a fetch and selects of the pivot at -O2 and native). Skipped where no lane has one
         // bone (the generated mesh of skin_dqs): done in every block, without the branch,
@@ -814,21 +823,6 @@ template <class M, class A>
     return {simd::select(m, a.w, b.w), simd::select(m, a.x, b.x), simd::select(m, a.y, b.y),
             simd::select(m, a.z, b.z)};
 }
-template <class M, class A>
-[[nodiscard]] DUALQUAT_INLINE DualQuaternion<A> select_parts(const M& m, const DualQuaternion<A>& a,
-                                                             const DualQuaternion<A>& b) noexcept {
-    return {select_parts(m, a.real, b.real), select_parts(m, a.dual, b.dual)};
-}
-template <class M, class A>
-[[nodiscard]] DUALQUAT_INLINE Matrix3x3<A> select_parts(const M& m, const Matrix3x3<A>& a,
-                                                        const Matrix3x3<A>& b) noexcept {
-    Matrix3x3<A> r{};
-    DUALQUAT_SKIN_UNROLL
-    for (std::size_t e = 0; e < 9; ++e) {
-        r[e] = ::dualquat::detail::simd::select(m, a[e], b[e]);
-    }
-    return r;
-}
 
 /// A vertex's DQS map (docs/math.md §9): the unnormalized pose b and k = 2 / |b_r|^2, so that
 /// x' = x + k h(b, x) and n' = n + k h_R(b_r, n), h and h_R the half offsets of transform_point()
@@ -856,13 +850,12 @@ struct DqMap {
 /// largest weight), in influence order, as a DqMap. Where the pivot's weight is the whole sum
 /// (every other weight 0, or below rounding against it) the blend is that bone, and the bone
 /// itself is the map's: a rigidly bound vertex gets transform_point(bone, x) bit for bit (the
-/// renormalization would change only the bone's own rounding). zr: the pivot's real part;
-/// pivot(): the whole pivot, which only one vertex reads (a block's weights select it,
-/// load_influences()).
-template <std::size_t K, class A, class PoseOf, class PivotOf>
+/// renormalization would change only the bone's own rounding): its weights are 1 and 0
+/// (one_bone()), and k = 2. zr: the pivot's real part.
+template <std::size_t K, class A, class PoseOf>
 [[nodiscard]] DUALQUAT_INLINE DqMap<A> dq_pose(const PoseOf& bone, const A (&w)[K],
-                                               const Quaternion<A>& zr, const PivotOf& pivot,
-                                               const A& pivot_w, const A& total) noexcept {
+                                               const Quaternion<A>& zr, const A& pivot_w,
+                                               const A& total) noexcept {
     namespace simd = ::dualquat::detail::simd;
     using T = simd::value_t<A>;
     // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
@@ -876,12 +869,7 @@ template <std::size_t K, class A, class PoseOf, class PivotOf>
     const A two = simd::splat<A>(T(2));
     A k = two /
           (b.real.w * b.real.w + b.real.x * b.real.x + b.real.y * b.real.y + b.real.z * b.real.z);
-    const auto single = one_bone(total, pivot_w);
-    if constexpr (std::is_floating_point_v<A>) {
-        b = select_parts(single, pivot(), b);  // one vertex: by selects, no branch on data
-    }
-    // A block: b is the pivot already, its weight 1 and the others' 0 (load_influences()).
-    k = simd::select(single, two, k);
+    k = simd::select(one_bone(total, pivot_w), two, k);
     return {b, k};
 }
 
@@ -976,39 +964,27 @@ struct BlockBones {
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) bone(std::size_t j) const noexcept {
         return at(bone_index(j));
     }
-    /// The pivot's bone (one vertex: blocks give one-bone lanes their pivot by the weights,
-    /// load_influences()).
-    [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot() const noexcept {
-        if constexpr (picks_pivot) {
-            return picked_pivot<P>();
-        } else {
-            return at(pivot_index());
-        }
-    }
-    /// The pivot's real part (a palette of poses).
+    /// The pivot's real part (a palette of poses: the hemisphere signs' reference).
     [[nodiscard]] DUALQUAT_INLINE decltype(auto) pivot_real() const noexcept {
+        using Real = decltype(P::real);
         if constexpr (picks_pivot) {
-            return picked_pivot<decltype(P::real)>();
+            // Float blocks: the pivot is the influence j = pivot_j of each lane, selected among
+            // the influences' bones, which the blend fetches anyway (the same loads and
+            // transpositions, which the compiler may share), instead of an index looked up per
+            // lane and a fetch of its own (measured faster: docs/skinning.md).
+            auto r = at<Real>(bone_index(0));
+            ::dualquat::detail::simd::each<K - 1>([&](auto j1) DUALQUAT_LAMBDA_INLINE {
+                constexpr std::integral_constant<std::size_t, decltype(j1)::value + 1> j{};
+                r = select_parts(v.pivot_is(j), at<Real>(bone_index(j)), r);
+            });
+            return r;
         } else {
             return at<decltype(P::real)>(pivot_index());
         }
     }
 
 private:
-    /// Float blocks: the pivot is the influence j = pivot_j of each lane, selected among the
-    /// influences' bones, which the blend fetches anyway (the same loads and transpositions,
-    /// which the compiler may share), instead of an index looked up per lane and a fetch of its
-    /// own (measured faster: docs/skinning.md).
     static constexpr bool picks_pivot = BlockInfluences<K, L, A, I>::selects_pivot;
-    template <class Part>
-    [[nodiscard]] DUALQUAT_INLINE auto picked_pivot() const noexcept {
-        auto r = at<Part>(bone_index(0));
-        ::dualquat::detail::simd::each<K - 1>([&](auto j1) DUALQUAT_LAMBDA_INLINE {
-            constexpr std::integral_constant<std::size_t, decltype(j1)::value + 1> j{};
-            r = select_parts(v.pivot_is(j), at<Part>(bone_index(j)), r);
-        });
-        return r;
-    }
 
     /// Lane l's bone index of influence j, of the pivot.
     [[nodiscard]] DUALQUAT_INLINE auto bone_index(std::size_t j) const noexcept {
@@ -1038,9 +1014,7 @@ template <class A, std::size_t K, std::size_t L, class T, class I>
     const BlockBones<A, K, L, DualQuaternion<T>, I> bones{palette, v};
     return dq_pose<K>([&](std::size_t j)
                           DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.bone(j); },
-                      v.w, bones.pivot_real(),
-                      [&]() DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return bones.pivot(); },
-                      v.pivot_w, v.total);
+                      v.w, bones.pivot_real(), v.pivot_w, v.total);
 }
 
 /// One block of Lanes<A>::count vertices from vertex i: the influences (with the pivot where
@@ -1226,11 +1200,7 @@ template <class A, std::size_t K, std::size_t L, class T, class I>
     Matrix3x3<A> s = matrix_sum<K>(
         [&](std::size_t j) DUALQUAT_LAMBDA_INLINE -> decltype(auto) { return s_of.bone(j); }, v.w);
     const A inv = T(1) / v.total;
-    const auto single = one_bone(v.total, v.pivot_w);
-    if constexpr (std::is_floating_point_v<A>) {
-        s = select_parts(single, s_of.pivot(), s);  // one vertex: by selects
-    }
-    // A block: s is the pivot's S_j already, by the weights (load_influences()).
+    const auto single = one_bone(v.total, v.pivot_w);  // s is the pivot's S_j already
     DUALQUAT_SKIN_UNROLL
     for (std::size_t e = 0; e < 9; ++e) {
         s[e] = ::dualquat::detail::simd::select(single, s[e], inv * s[e]);
@@ -1429,9 +1399,9 @@ inline namespace DUALQUAT_ABI {
 /// A vertex with all its weight on one bone gets transform_point(bone, x) and
 /// transform_vector(bone, n), bit for bit (the bone as it is, not renormalized; with -ffast-math
 /// or fused multiply-adds contracted differently in the lanes and in transform_point, to
-/// rounding; in a block of lanes, which adds the other bones with weight 0, an output that is
-/// an exact zero may have the other sign). Meshes run 8 float or 4 double vertices at a time in
-/// SIMD lanes, the same formula.
+/// rounding; the other bones are added with weight 0, so an output that is an exact zero may
+/// have the other sign). Meshes run 8 float or 4 double vertices at a time in SIMD lanes, the
+/// same formula.
 /// @param palette bone poses, unit (either sign), `bones` of them.
 /// @param influences k = 1..8 bone indices and weights per vertex.
 /// @param in rest positions (required), normals and tangents (optional).
