@@ -777,11 +777,12 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         v.pivot_w = pivot_w;
         v.total = total;
         // Lanes of one effective bone blend their pivot alone (one_bone()): no fetch of the
-        // pivot of its own, dq_pose() and block_scaled() no select of it (bench character_dqs: Testwuson.X, 1624
-        // of its 3205 vertices on one bone, 297 of 400 blocks with such a lane, 0.93x the time
-        // of a fetch and selects of the pivot at -O2 and native). Skipped where no lane has one
-        // bone (the generated mesh of skin_dqs): done in every block, without the branch,
-        // skin_dqs float took about 1.09x the time (Zen 5, -O3 -march=native).
+        // pivot of its own, dq_pose() and block_scaled() no select of it (bench character_dqs:
+        // Testwuson.X, 1624 of its 3205 vertices on one bone, 297 of 400 blocks with such a
+        // lane, 0.93x the time of a fetch and selects of the pivot at -O2 and native). Skipped
+        // where no lane has one bone (the generated mesh of skin_dqs): done in every block,
+        // without the branch, skin_dqs float took about 1.09x the time (Zen 5, -O3
+        // -march=native).
         const auto single = one_bone(total, pivot_w);
         if (simd::any(single)) {
             const P one = simd::splat<P>(T(1)), zero = simd::splat<P>(T(0));
@@ -978,7 +979,7 @@ struct BlockBones {
             }
             return r;
         } else {
-            return at<decltype(P::real)>(pivot_index());
+            return at<Real>(pivot_index());
         }
     }
 
