@@ -72,10 +72,18 @@ inline namespace DUALQUAT_ABI {
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> point_half_offset(const DualQuaternion<T>& dq,
                                                                      const Vector3<T>& p) noexcept {
-    const Vector3<T> v = vector_part(dq.real);
-    const Vector3<T> vd = vector_part(dq.dual);
-    const auto& w = dq.real.w;
-    return cross(v, cross(v, p) + w * p + vd) + w * vd - dq.dual.w * v;
+    // u = v x p + w p + v_d, then h = v x u + w v_d - w_d v, with cross() written out so that
+    // the vector parts v, v_d are read in place: copied into Vector3s, SIMD packs laid out in an
+    // SSE2 translation unit are block moves, which GCC splits into 16-byte pieces in the AVX2
+    // dispatch target (store-forwarding stalls: skin_dq took 1.23x the time; docs/skinning.md).
+    const Quaternion<T>& r = dq.real;
+    const Quaternion<T>& d = dq.dual;
+    const Vector3<T> u{((r.y * p.z - r.z * p.y) + r.w * p.x) + d.x,
+                       ((r.z * p.x - r.x * p.z) + r.w * p.y) + d.y,
+                       ((r.x * p.y - r.y * p.x) + r.w * p.z) + d.z};
+    return {((r.y * u.z - r.z * u.y) + r.w * d.x) - d.w * r.x,
+            ((r.z * u.x - r.x * u.z) + r.w * d.y) - d.w * r.y,
+            ((r.x * u.y - r.y * u.x) + r.w * d.z) - d.w * r.z};
 }
 }  // namespace DUALQUAT_ABI
 }  // namespace detail

@@ -137,8 +137,11 @@ template <class Q>
 template <class T>
 [[nodiscard]] DUALQUAT_INLINE constexpr Vector3<T> rotation_half_offset(
     const Quaternion<T>& q, const Vector3<T>& v) noexcept {
-    const Vector3<T> qv{q.x, q.y, q.z};
-    return cross(qv, cross(qv, v) + q.w * v);
+    // c = q_v x v + w v, then q_v x c: cross() written out, the vector part read in place (see
+    // point_half_offset()).
+    const Vector3<T> c{(q.y * v.z - q.z * v.y) + q.w * v.x, (q.z * v.x - q.x * v.z) + q.w * v.y,
+                       (q.x * v.y - q.y * v.x) + q.w * v.z};
+    return {q.y * c.z - q.z * c.y, q.z * c.x - q.x * c.z, q.x * c.y - q.y * c.x};
 }
 
 }  // namespace DUALQUAT_ABI
