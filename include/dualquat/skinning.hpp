@@ -237,10 +237,12 @@ struct BlockInfluences {
     A pivot_j;  ///< blocks: the pivot's influence j in each lane (as a value)
     A pivot_w;
     A total;
-    /// Blocks: the lanes whose pivot is influence j.
-    [[nodiscard]] DUALQUAT_INLINE auto pivot_is(std::size_t j) const noexcept {
+    /// Blocks: the lanes whose pivot is influence J (a constant: see load_influences()).
+    template <std::size_t J>
+    [[nodiscard]] DUALQUAT_INLINE auto pivot_is(
+        std::integral_constant<std::size_t, J> /*j*/) const noexcept {
         namespace simd = ::dualquat::detail::simd;
-        const A jj = simd::splat<A>(simd::value_t<A>(j));
+        const A jj = simd::splat<A>(simd::value_t<A>(J));
         return simd::mask_and(pivot_j <= jj, pivot_j >= jj);
     }
     /// Float blocks select the pivot's bone among the influences' by pivot_j (BlockBones);
@@ -756,17 +758,16 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         constexpr bool in_lanes = BlockInfluences<K, L, P, I>::selects_pivot;
         P pivot_w = simd::abs(v.w[0]), total = v.w[0];
         P pivot_j = simd::splat<P>(T(0));  // the influence, 0..K-1, in lanes
-        // splat(j) of the loop's j: GCC builds it lane by lane (4 inserts and a join); a
-        // compile-time j (simd::each) took 0.93x the time of skin_dq float in the AVX-512
-        // dispatch target but 1.12x in the AVX2 one (docs/skinning.md): not taken.
-        DUALQUAT_SKIN_UNROLL
-        for (std::size_t j = 1; j < K; ++j) {
+        // j a compile-time constant (simd::each, not an unrolled loop): GCC built splat(j) of a
+        // loop's j lane by lane, 4 inserts and a join each time (the same for pivot_is(j)).
+        simd::each<K - 1>([&](auto j1) DUALQUAT_LAMBDA_INLINE {
+            constexpr std::size_t j = decltype(j1)::value + 1;
             const P a = simd::abs(v.w[j]);
             const auto larger = a > pivot_w;
             pivot_w = simd::select(larger, a, pivot_w);
             pivot_j = simd::select(larger, simd::splat<P>(T(j)), pivot_j);
             total = total + v.w[j];
-        }
+        });
         v.pivot_j = pivot_j;
         if constexpr (!in_lanes) {
             DUALQUAT_SKIN_UNROLL
@@ -786,10 +787,9 @@ DUALQUAT_INLINE void load_influences(const Influences<I, T>& inf, std::size_t i,
         const auto single = one_bone(total, pivot_w);
         if (simd::any(single)) {
             const P one = simd::splat<P>(T(1)), zero = simd::splat<P>(T(0));
-            DUALQUAT_SKIN_UNROLL
-            for (std::size_t j = 0; j < K; ++j) {
+            simd::each<K>([&](auto j) DUALQUAT_LAMBDA_INLINE {
                 v.w[j] = simd::select(single, simd::select(v.pivot_is(j), one, zero), v.w[j]);
-            }
+            });
         }
     }
 }
@@ -973,10 +973,10 @@ struct BlockBones {
             // transpositions, which the compiler may share), instead of an index looked up per
             // lane and a fetch of its own (measured faster: docs/skinning.md).
             auto r = at<Real>(bone_index(0));
-            DUALQUAT_SKIN_UNROLL
-            for (std::size_t j = 1; j < K; ++j) {
+            ::dualquat::detail::simd::each<K - 1>([&](auto j1) DUALQUAT_LAMBDA_INLINE {
+                constexpr std::integral_constant<std::size_t, decltype(j1)::value + 1> j{};
                 r = select_parts(v.pivot_is(j), at<Real>(bone_index(j)), r);
-            }
+            });
             return r;
         } else {
             return at<Real>(pivot_index());
