@@ -4,19 +4,18 @@
 // run one by one where one is outside; both paths must clamp alike, and leave the other
 // vertices of the block as they are. (Under AddressSanitizer, a read past the palette fails.)
 
-#include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <vector>
 
 #include <doctest/doctest.h>
 
 #include <dualquat/dualquat.hpp>
 #include <dualquat/skinning.hpp>
+
+#include "support/skin_outputs.hpp"
 
 namespace dq = dualquat;
 namespace db = dualquat::batch;
@@ -75,28 +74,6 @@ bool same_bits(const T* a, const T* b, std::size_t count) {
     return std::memcmp(a, b, count * sizeof(T)) == 0;
 }
 
-/// The same bits with IEEE arithmetic as written. Where the compiler may contract a * b + c into
-/// fused multiply-adds or reassociate (-mfma, -ffast-math), it may do so differently in the
-/// lanes of a block and in the one-vertex path, which a block with a bad index runs: there,
-/// each 3-vector within 16 eps of its scale (test_skinning.cpp's rule between the two paths).
-template <class T>
-bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
-#if defined(__FAST_MATH__) || defined(__FMA__)
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i + 2 < a.size(); i += 3) {
-        const T d[3] = {a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]};
-        const T dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        const T scale = std::sqrt(b[i] * b[i] + b[i + 1] * b[i + 1] + b[i + 2] * b[i + 2]);
-        if (!(dist <= 16 * std::numeric_limits<T>::epsilon() * std::max(T(1), scale))) {
-            return false;
-        }
-    }
-    return true;
-#else
-    return a.size() == b.size() && same_bits(a.data(), b.data(), a.size());
-#endif
-}
-
 }  // namespace
 
 TEST_SUITE("policy skinning") {
@@ -117,7 +94,7 @@ TEST_SUITE("policy skinning") {
         for (const bool lbs : {false, true}) {
             CAPTURE(lbs);
             const std::vector<T> got = rig.skin(bad, lbs), want = rig.skin(clamped, lbs);
-            CHECK(same_outputs(got, want));
+            CHECK(dualquat_test::skin::same_outputs(got, want));
             // The bad indices did change those vertices: the comparison can fail.
             const std::vector<T> valid = rig.skin(rig.idx, lbs);
             for (const std::size_t vertex : {std::size_t{1}, std::size_t{13}, std::size_t{36}}) {

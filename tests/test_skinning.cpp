@@ -24,6 +24,7 @@
 #include <dualquat/dualquat.hpp>
 #include <dualquat/skinning.hpp>
 
+#include "support/skin_outputs.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -38,26 +39,13 @@ using dualquat_test::random_unit_quat;
 using dualquat_test::real;
 using dualquat_test::Rng;
 using dualquat_test::worst;
+using dualquat_test::skin::at;
+using dualquat_test::skin::eps;
+using dualquat_test::skin::exact_arithmetic;
+using dualquat_test::skin::same_bits;
+using dualquat_test::skin::same_outputs;
+using dualquat_test::skin::within_eps;
 
-template <class T>
-constexpr real eps() {
-    return static_cast<real>(std::numeric_limits<T>::epsilon());
-}
-
-/// The exact claims (one bone == transform_point, bit for bit) hold for IEEE arithmetic as
-/// written. -ffast-math (reassociation) and fused multiply-adds (-mfma: the compiler may contract
-/// a * b + c differently in the kernel's lanes and in transform_point) change the last bits; in
-/// such builds these checks compare to rounding instead (4 ulps of the vector's magnitude).
-#if defined(__FAST_MATH__) || defined(__FMA__)
-constexpr bool exact_arithmetic = false;
-#else
-constexpr bool exact_arithmetic = true;
-#endif
-/// |x - y| <= k eps max(1, |y|): the rounding bar of the comparisons below.
-template <class T>
-bool within_eps(const ref::Vec& x, const ref::Vec& y, real k) {
-    return ref::norm(x - y) <= k * eps<T>() * worst(1, ref::norm(y));
-}
 template <class T>
 bool same_vector(const dq::Vector3<T>& a, const dq::Vector3<T>& b) {
     if (exact_arithmetic) return a == b;
@@ -190,31 +178,6 @@ ref::Dq ref_blend(const std::vector<dq::DualQuaternion<T>>& pal, const Mesh<T>& 
         b = {b.r + s * z.r, b.d + s * z.d};
     }
     return b;
-}
-
-template <class T>
-ref::Vec at(const std::vector<T>& v, std::size_t i) {
-    return {static_cast<real>(v[3 * i]), static_cast<real>(v[3 * i + 1]),
-            static_cast<real>(v[3 * i + 2])};
-}
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-/// Two skinned streams of 3-vectors from the same formulas: the same bits with IEEE arithmetic
-/// as written; where the compiler may contract or reassociate (exact_arithmetic false) each in
-/// its own way per instantiation, within twice the accuracy bar of the kernels (8 eps of the
-/// vector's scale each, the reference tests).
-template <class T>
-bool same_outputs(const std::vector<T>& a, const std::vector<T>& b) {
-    if (exact_arithmetic) return same_bits(a, b);
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size() / 3; ++i) {
-        if (!within_eps<T>(at(a, i), at(b, i), 16)) return false;
-    }
-    return true;
 }
 
 real bbox_diagonal(const std::vector<ref::Vec>& p) {
