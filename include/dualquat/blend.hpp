@@ -62,18 +62,16 @@ inline namespace DUALQUAT_ABI {
 // ---- the accumulation and the hemisphere rule, written once over the arithmetic type A (the
 // precision T now; a SIMD pack of T when the batch kernels run them in lanes).
 
-/// +1 when the rotation r is in the hemisphere of the pivot (r . pivot >= 0, 0 and NaN
-/// included), -1 otherwise: the factor that flips a pose onto the pivot's side.
+/// w where the rotation r is in the hemisphere of the pivot (r . pivot >= 0, 0 and NaN
+/// included), -w otherwise: the weight that flips a pose onto the pivot's side. A negation, the
+/// value of the product with a sign factor of +-1 (but for a NaN weight's sign bit), one
+/// multiplication less a pose.
 template <class A>
-[[nodiscard]] DUALQUAT_INLINE A sign_factor(const A& c) noexcept {
+[[nodiscard]] DUALQUAT_INLINE A hemisphere_weight(const Quaternion<A>& r,
+                                                  const Quaternion<A>& pivot, const A& w) noexcept {
     using T = simd::value_t<A>;
-    return simd::negate_where(c < T(0), simd::splat<A>(T(1)));
-}
-template <class A>
-[[nodiscard]] DUALQUAT_INLINE A hemisphere_sign(const Quaternion<A>& r,
-                                                const Quaternion<A>& pivot) noexcept {
     const A c = r.w * pivot.w + r.x * pivot.x + r.y * pivot.y + r.z * pivot.z;
-    return sign_factor(c);  // -1 for c < 0, else +1
+    return simd::negate_where(c < T(0), w);
 }
 
 /// w z, componentwise (the first term of a weighted sum: no addition to zero, which would turn
@@ -144,10 +142,10 @@ template <class T, class PoseAt, class WeightAt>
 [[nodiscard]] DualQuaternion<T> blend_sum(const PoseAt& pose, const WeightAt& weight, std::size_t k,
                                           std::size_t n) noexcept {
     const Quaternion<T> pivot = pose(k).real;
-    DualQuaternion<T> acc = weighted(T(hemisphere_sign(pose(0).real, pivot) * weight(0)), pose(0));
+    DualQuaternion<T> acc = weighted(hemisphere_weight(pose(0).real, pivot, T(weight(0))), pose(0));
     for (std::size_t i = 1; i < n; ++i) {
         const DualQuaternion<T> z = pose(i);
-        accumulate(acc, T(hemisphere_sign(z.real, pivot) * weight(i)), z);
+        accumulate(acc, hemisphere_weight(z.real, pivot, T(weight(i))), z);
     }
     return acc;
 }

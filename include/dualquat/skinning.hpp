@@ -112,7 +112,7 @@ namespace detail {
 inline namespace DUALQUAT_ABI {
 
 using dualquat::detail::accumulate;
-using dualquat::detail::hemisphere_sign;
+using dualquat::detail::hemisphere_weight;
 using dualquat::detail::weighted;
 
 // Strided access: vertex i's element at byte offset i * stride, read and written as T (the
@@ -860,11 +860,11 @@ template <std::size_t K, class A, class PoseOf>
     using T = simd::value_t<A>;
     // bone(j): influence j's pose, fetched where it is summed (fewer live registers).
     const DualQuaternion<A>& z0 = bone(0);
-    DualQuaternion<A> b = weighted(A(hemisphere_sign(z0.real, zr) * w[0]), z0);
+    DualQuaternion<A> b = weighted(hemisphere_weight(z0.real, zr, w[0]), z0);
     DUALQUAT_SKIN_UNROLL
     for (std::size_t j = 1; j < K; ++j) {
         const DualQuaternion<A>& z = bone(j);
-        accumulate(b, A(hemisphere_sign(z.real, zr) * w[j]), z);
+        accumulate(b, hemisphere_weight(z.real, zr, w[j]), z);
     }
     const A two = simd::splat<A>(T(2));
     A k = two /
