@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,6 +23,7 @@
 #include <dualquat/skinning.hpp>
 
 #include "bench_common.hpp"
+#include "skin_mesh.hpp"
 
 namespace dqbench {
 namespace {
@@ -36,33 +36,19 @@ constexpr std::size_t skin_k = 4;
 constexpr int section_skinning = 40;
 
 template <class T>
-struct SkinScene {
-    std::vector<T> pos, nrm, w;
-    std::vector<std::uint16_t> idx;
+struct SkinScene : SkinMesh<T> {
     std::vector<DQ<T>> dqs;
     std::vector<db::Matrix3x4<T>> m34;
     std::vector<glm::mat<4, 4, T, glm::defaultp>> mat4;
     std::vector<GlmDQ<T>> glm_dqs;
     std::vector<T> out_pos, out_nrm;
+    using SkinMesh<T>::pos;
+    using SkinMesh<T>::nrm;
+    using SkinMesh<T>::w;
+    using SkinMesh<T>::idx;
 
-    SkinScene() {
-        std::mt19937_64 bits(4242);
-        const auto uniform = [&](double lo, double hi) {
-            return lo + (hi - lo) * static_cast<double>(bits() >> 11) * 0x1p-53;
-        };
-        // Bones: rotations within ~1 rad of each other (an animated rig), translations up to 1.
-        for (std::size_t b = 0; b < skin_bones; ++b) {
-            const double ax = uniform(-1, 1), ay = uniform(-1, 1), az = uniform(-1, 1);
-            const double len = std::sqrt(ax * ax + ay * ay + az * az) + 1e-9;
-            const double half = 0.5 * uniform(0, 1.0);
-            const dq::Quaternion<T> r{static_cast<T>(std::cos(half)),
-                                      static_cast<T>(std::sin(half) * ax / len),
-                                      static_cast<T>(std::sin(half) * ay / len),
-                                      static_cast<T>(std::sin(half) * az / len)};
-            const dq::Vector3<T> t{static_cast<T>(uniform(-1, 1)), static_cast<T>(uniform(-1, 1)),
-                                   static_cast<T>(uniform(-1, 1))};
-            const DQ<T> z = dq::normalize(dq::from_rotation_translation(r, t));
-            dqs.push_back(z);
+    SkinScene() : SkinMesh<T>(skin_vertices, skin_bones, skin_k), dqs(this->bones) {
+        for (const DQ<T>& z : dqs) {
             const std::array<T, 16> m = dq::to_matrix(z);
             m34.push_back(
                 {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
@@ -76,25 +62,6 @@ struct SkinScene {
             gd.real = glm::qua<T, glm::defaultp>(z.real.w, z.real.x, z.real.y, z.real.z);
             gd.dual = glm::qua<T, glm::defaultp>(z.dual.w, z.dual.x, z.dual.y, z.dual.z);
             glm_dqs.push_back(gd);
-        }
-        for (std::size_t i = 0; i < skin_vertices; ++i) {
-            for (int c = 0; c < 3; ++c) pos.push_back(static_cast<T>(uniform(-1, 1)));
-            const double nx = uniform(-1, 1), ny = uniform(-1, 1), nz = uniform(-1, 1);
-            const double nl = std::sqrt(nx * nx + ny * ny + nz * nz) + 1e-9;
-            nrm.push_back(static_cast<T>(nx / nl));
-            nrm.push_back(static_cast<T>(ny / nl));
-            nrm.push_back(static_cast<T>(nz / nl));
-            double ws[skin_k], sum = 0;
-            for (double& x : ws) {
-                x = uniform(0.01, 1);
-                sum += x;
-            }
-            // Neighbouring bones, as on a real mesh (palette reads stay in cache either way).
-            const auto base = static_cast<std::size_t>(uniform(0, skin_bones - skin_k));
-            for (std::size_t j = 0; j < skin_k; ++j) {
-                w.push_back(static_cast<T>(ws[j] / sum));
-                idx.push_back(static_cast<std::uint16_t>(base + j));
-            }
         }
         out_pos.resize(pos.size());
         out_nrm.resize(nrm.size());

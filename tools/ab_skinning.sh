@@ -32,7 +32,8 @@ for v in a b; do
     g++ -std=c++17 "${flags[@]}" -DNDEBUG -DVARIANT=v$v -I "$work/$v/include" \
         -c "$root/tools/ab_skinning/variant.cpp" -o "$work/$v.o" &
 done
-g++ -std=c++17 "${flags[@]}" -DNDEBUG -I "$work/a/include" -c "$root/tools/ab_skinning/main.cpp" \
+g++ -std=c++17 "${flags[@]}" -DNDEBUG -I "$work/a/include" -I "$root/bench" \
+    -c "$root/tools/ab_skinning/main.cpp" \
     -o "$work/main.o"
 wait
 g++ "$work/main.o" "$work/a.o" "$work/b.o" -o "$work/ab"

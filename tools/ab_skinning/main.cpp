@@ -1,4 +1,4 @@
-// tools/ab_skinning.sh's driver: the bench's generated mesh (bench/bench_skinning.cpp: 16384
+// tools/ab_skinning.sh's driver: the bench's generated mesh (bench/skin_mesh.hpp: 16384
 // vertices, 64 bones, 4 uint16 influences, positions + normals, float) through two copies of
 // skin_dq and skin_lbs (variant.cpp built from two header trees), in one process: whether their
 // outputs have the same bits, then ROUNDS rounds of 40 calls of each, the copies' order
@@ -7,16 +7,16 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include <dualquat/dualquat.hpp>
 #include <dualquat/skinning.hpp>
+
+#include "skin_mesh.hpp"
 
 using Kernel = void (*)(const void*, const std::uint16_t*, const float*, const float*, const float*,
                         float*, float*, std::size_t, std::size_t);
@@ -43,51 +43,14 @@ double median(std::vector<double> x) {
 
 int main(int argc, char** argv) {
     const int rounds = argc > 1 ? std::atoi(argv[1]) : 10;
-    std::mt19937_64 bits(4242);
-    const auto uniform = [&](double lo, double hi) {
-        return lo + (hi - lo) * static_cast<double>(bits() >> 11) * 0x1p-53;
-    };
-    std::vector<dq::DualQuaternion<float>> poses;
+    const dqbench::SkinMesh<float> mesh(vertices, bones, k);
+    const std::vector<float>&pos = mesh.pos, &nrm = mesh.nrm, &w = mesh.w;
+    const std::vector<std::uint16_t>& idx = mesh.idx;
     std::vector<dq::batch::Matrix3x4<float>> matrices;
-    for (std::size_t b = 0; b < bones; ++b) {
-        const double ax = uniform(-1, 1), ay = uniform(-1, 1), az = uniform(-1, 1);
-        const double len = std::sqrt(ax * ax + ay * ay + az * az) + 1e-9;
-        const double half = 0.5 * uniform(0, 1.0);
-        const dq::Quaternion<float> r{static_cast<float>(std::cos(half)),
-                                      static_cast<float>(std::sin(half) * ax / len),
-                                      static_cast<float>(std::sin(half) * ay / len),
-                                      static_cast<float>(std::sin(half) * az / len)};
-        const dq::Vector3<float> t{static_cast<float>(uniform(-1, 1)),
-                                   static_cast<float>(uniform(-1, 1)),
-                                   static_cast<float>(uniform(-1, 1))};
-        const auto z = dq::normalize(dq::from_rotation_translation(r, t));
-        poses.push_back(z);
+    for (const dq::DualQuaternion<float>& z : mesh.bones) {
         const auto m = dq::to_matrix(z);
         matrices.push_back(
             {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
-    }
-    std::vector<float> pos, nrm, w;
-    std::vector<std::uint16_t> idx;
-    for (std::size_t i = 0; i < vertices; ++i) {
-        for (int c = 0; c < 3; ++c) {
-            pos.push_back(static_cast<float>(uniform(-1, 1)));
-        }
-        const double nx = uniform(-1, 1), ny = uniform(-1, 1), nz = uniform(-1, 1);
-        const double nl = std::sqrt(nx * nx + ny * ny + nz * nz) + 1e-9;
-        nrm.push_back(static_cast<float>(nx / nl));
-        nrm.push_back(static_cast<float>(ny / nl));
-        nrm.push_back(static_cast<float>(nz / nl));
-        std::array<double, k> ws{};
-        double sum = 0;
-        for (double& x : ws) {
-            x = uniform(0.01, 1);
-            sum += x;
-        }
-        const auto base = static_cast<std::size_t>(uniform(0, bones - k));
-        for (std::size_t j = 0; j < k; ++j) {
-            w.push_back(static_cast<float>(ws[j] / sum));
-            idx.push_back(static_cast<std::uint16_t>(base + j));
-        }
     }
     std::array<std::vector<float>, 2> out_pos{pos, pos}, out_nrm{nrm, nrm};
     struct Row {
@@ -96,7 +59,7 @@ int main(int argc, char** argv) {
         const void* palette;
     };
     const std::array<Row, 2> rows{
-        {{"dq", {va_dq, vb_dq}, poses.data()}, {"lbs", {va_lbs, vb_lbs}, matrices.data()}}};
+        {{"dq", {va_dq, vb_dq}, mesh.bones.data()}, {"lbs", {va_lbs, vb_lbs}, matrices.data()}}};
     const auto run = [&](const Row& row, int v) {
         row.f[v](row.palette, idx.data(), w.data(), pos.data(), nrm.data(), out_pos[v].data(),
                  out_nrm[v].data(), bones, vertices);
