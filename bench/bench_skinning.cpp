@@ -37,8 +37,6 @@ constexpr int section_skinning = 40;
 
 template <class T>
 struct SkinScene : SkinMesh<T> {
-    std::vector<DQ<T>> dqs;
-    std::vector<db::Matrix3x4<T>> m34;
     std::vector<glm::mat<4, 4, T, glm::defaultp>> mat4;
     std::vector<GlmDQ<T>> glm_dqs;
     std::vector<T> out_pos, out_nrm;
@@ -46,12 +44,12 @@ struct SkinScene : SkinMesh<T> {
     using SkinMesh<T>::nrm;
     using SkinMesh<T>::w;
     using SkinMesh<T>::idx;
+    using SkinMesh<T>::bones;
+    using SkinMesh<T>::m34;
 
-    SkinScene() : SkinMesh<T>(skin_vertices, skin_bones, skin_k), dqs(this->bones) {
-        for (const DQ<T>& z : dqs) {
+    SkinScene() : SkinMesh<T>(skin_vertices, skin_bones, skin_k) {
+        for (const DQ<T>& z : bones) {
             const std::array<T, 16> m = dq::to_matrix(z);
-            m34.push_back(
-                {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
             glm::mat<4, 4, T, glm::defaultp> g(T(1));
             for (int c = 0; c < 4; ++c) {
                 for (int rr = 0; rr < 4; ++rr)
@@ -93,7 +91,7 @@ void BM_skin_dqs(benchmark::State& state) {
     SkinScene<T>& s = scene<T>();
     const auto inf = s.influences();
     for (auto _ : state) {
-        db::skin_dq(s.dqs.data(), inf, s.input(), s.output(), skin_bones, skin_vertices);
+        db::skin_dq(s.bones.data(), inf, s.input(), s.output(), skin_bones, skin_vertices);
         finish(state, s);
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(skin_vertices));

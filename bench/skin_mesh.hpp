@@ -1,10 +1,11 @@
 // The generated mesh of the skinning benchmark (bench_skinning.cpp), also skinned by
 // tools/ab_skinning.sh: bones with rotations within about 1 rad of each other and translations
 // up to 1 (an animated rig), unit normals, k influences a vertex on neighbouring bones with
-// weights in [0.01, 1] normalized to sum 1. Deterministic: one mt19937_64 seeded 4242, bones
-// first, then vertices.
+// weights in [0.01, 1] normalized to sum 1; the bones also as 3x4 matrices (skin_lbs's palette).
+// Deterministic: one mt19937_64 seeded 4242, bones first, then vertices.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,12 +13,14 @@
 #include <vector>
 
 #include <dualquat/dualquat.hpp>
+#include <dualquat/skinning.hpp>
 
 namespace dqbench {
 
 template <class T>
 struct SkinMesh {
     std::vector<dualquat::DualQuaternion<T>> bones;  ///< unit poses
+    std::vector<dualquat::batch::Matrix3x4<T>> m34;  ///< the same bones, [R t] row by row
     std::vector<T> pos, nrm, w;                      ///< 3 a vertex, 3, k
     std::vector<std::uint16_t> idx;                  ///< k a vertex
 
@@ -38,6 +41,9 @@ struct SkinMesh {
             const dq::Vector3<T> t{static_cast<T>(uniform(-1, 1)), static_cast<T>(uniform(-1, 1)),
                                    static_cast<T>(uniform(-1, 1))};
             bones.push_back(dq::normalize(dq::from_rotation_translation(r, t)));
+            const std::array<T, 16> m = dq::to_matrix(bones.back());  // column-major
+            m34.push_back(
+                {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
         }
         std::vector<double> ws(k);
         for (std::size_t i = 0; i < vertices; ++i) {

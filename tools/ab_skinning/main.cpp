@@ -32,7 +32,6 @@ void vb_lbs(const void*, const std::uint16_t*, const float*, const float*, const
 }
 
 namespace {
-namespace dq = dualquat;
 constexpr std::size_t vertices = 16384, bones = 64, k = 4;
 
 double median(std::vector<double> x) {
@@ -46,12 +45,6 @@ int main(int argc, char** argv) {
     const dqbench::SkinMesh<float> mesh(vertices, bones, k);
     const std::vector<float>&pos = mesh.pos, &nrm = mesh.nrm, &w = mesh.w;
     const std::vector<std::uint16_t>& idx = mesh.idx;
-    std::vector<dq::batch::Matrix3x4<float>> matrices;
-    for (const dq::DualQuaternion<float>& z : mesh.bones) {
-        const auto m = dq::to_matrix(z);
-        matrices.push_back(
-            {m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14]});
-    }
     std::array<std::vector<float>, 2> out_pos{pos, pos}, out_nrm{nrm, nrm};
     struct Row {
         const char* name;
@@ -59,7 +52,7 @@ int main(int argc, char** argv) {
         const void* palette;
     };
     const std::array<Row, 2> rows{
-        {{"dq", {va_dq, vb_dq}, mesh.bones.data()}, {"lbs", {va_lbs, vb_lbs}, matrices.data()}}};
+        {{"dq", {va_dq, vb_dq}, mesh.bones.data()}, {"lbs", {va_lbs, vb_lbs}, mesh.m34.data()}}};
     const auto run = [&](const Row& row, int v) {
         row.f[v](row.palette, idx.data(), w.data(), pos.data(), nrm.data(), out_pos[v].data(),
                  out_nrm[v].data(), bones, vertices);
