@@ -7,7 +7,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -69,11 +68,6 @@ struct Rig {
     }
 };
 
-template <class T>
-bool same_bits(const T* a, const T* b, std::size_t count) {
-    return std::memcmp(a, b, count * sizeof(T)) == 0;
-}
-
 }  // namespace
 
 TEST_SUITE("policy skinning") {
@@ -98,7 +92,8 @@ TEST_SUITE("policy skinning") {
             // The bad indices did change those vertices: the comparison can fail.
             const std::vector<T> valid = rig.skin(rig.idx, lbs);
             for (const std::size_t vertex : {std::size_t{1}, std::size_t{13}, std::size_t{36}}) {
-                CHECK_FALSE(same_bits(&want[3 * vertex], &valid[3 * vertex], 3));
+                CHECK_FALSE(
+                    dualquat_test::skin::same_bits(&want[3 * vertex], &valid[3 * vertex], 3));
             }
         }
     }

@@ -45,8 +45,12 @@ ref::Vec at(const std::vector<T>& v, std::size_t i) {
 }
 
 template <class T>
+bool same_bits(const T* a, const T* b, std::size_t count) {
+    return std::memcmp(a, b, count * sizeof(T)) == 0;
+}
+template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+    return a.size() == b.size() && same_bits(a.data(), b.data(), a.size());
 }
 
 /// Two skinned streams of 3-vectors from the same formulas: the same bits with IEEE arithmetic
